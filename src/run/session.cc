@@ -29,6 +29,24 @@ std::string Code2(int code) {
   return buf;
 }
 
+/// Moves a DYN or TSSS result's frames (the frame time is the solver's load factor, i.e. T),
+/// grown model, restart points and final state into the session's analysis result.
+template <class TimeDomainResult>
+void TakeTimeDomainResult(TimeDomainResult* r, AnalysisResult* a, model::State* next,
+                          std::vector<model::State>* restart_points) {
+  a->frames.reserve(r->frames.size());
+  for (solve::Frame& f : r->frames) {
+    Frame frame;
+    frame.state = std::move(f.state);
+    frame.state.time = f.load_factor;
+    frame.reactions = std::move(f.reactions);
+    a->frames.push_back(std::move(frame));
+  }
+  if (r->grown_model) a->model = std::make_shared<const model::Model>(std::move(*r->grown_model));
+  *restart_points = std::move(r->restart_points);
+  *next = std::move(r->state);
+}
+
 std::string Line(const deck::RawRecord& raw) { return "line " + std::to_string(raw.pos.line); }
 
 /// "DEAD subanalysis (line 20)".
@@ -701,17 +719,7 @@ void Session::RunDynamic(const model::Model& model, const deck::Sao& sao, bool c
   a->steps = r.steps;
   a->min_dt = r.min_dt;
   a->max_dt = r.max_dt;
-  a->frames.reserve(r.frames.size());
-  for (solve::Frame& f : r.frames) {
-    Frame frame;
-    frame.state = std::move(f.state);
-    frame.state.time = f.load_factor;
-    frame.reactions = std::move(f.reactions);
-    a->frames.push_back(std::move(frame));
-  }
-  if (r.grown_model) a->model = std::make_shared<const model::Model>(std::move(*r.grown_model));
-  *restart_points = std::move(r.restart_points);
-  *next = std::move(r.state);
+  TakeTimeDomainResult(&r, a, next, restart_points);
 }
 
 void Session::RunTsss(const model::Model& model, const deck::Sao& sao, bool continued,
@@ -734,17 +742,7 @@ void Session::RunTsss(const model::Model& model, const deck::Sao& sao, bool cont
   a->iterations = r.summary.iterations;
   a->residual = r.summary.residual;
   a->steps = r.steps;
-  a->frames.reserve(r.frames.size());
-  for (solve::Frame& f : r.frames) {
-    Frame frame;
-    frame.state = std::move(f.state);
-    frame.state.time = f.load_factor;
-    frame.reactions = std::move(f.reactions);
-    a->frames.push_back(std::move(frame));
-  }
-  if (r.grown_model) a->model = std::make_shared<const model::Model>(std::move(*r.grown_model));
-  *restart_points = std::move(r.restart_points);
-  *next = std::move(r.state);
+  TakeTimeDomainResult(&r, a, next, restart_points);
 }
 
 void Session::RunMode(const model::Model& model, const deck::Sao& sao, const model::State& start,

@@ -49,6 +49,7 @@ std::string ReferencePath(const ChainCase& c, const char* motion) {
 struct Variant {
   double alpha = 0.0;
   double ca1 = 0.0;
+  const char* drag = nullptr;  ///< "CN,CT" in place of 1.37,2.01 (DRAG 1 words 2-3)
 };
 
 Extremes RunChain(const ChainCase& c, double amplitude, DynamicMethod method, double dt,
@@ -56,9 +57,10 @@ Extremes RunChain(const ChainCase& c, double amplitude, DynamicMethod method, do
   Extremes out;
   const char* solu = method == DynamicMethod::kDim ? "SOLU,DIM" : "SOLU,RFB,,1e-4,-1e-5,W13,30";
   std::string text = ChainDeck(c, amplitude, solu, dt, 20.0, 0.1);
-  if (const char* cn = std::getenv("A2_DRAG")) {  // the study: "CN,CT" in place of 1.37,2.01
+  const char* drag = var.drag != nullptr ? var.drag : std::getenv("A2_DRAG");
+  if (drag != nullptr) {  // the study: "CN,CT" in place of 1.37,2.01
     const std::size_t p = text.find("DRAG\n1,1.37,2.01");
-    if (p != std::string::npos) text.replace(p, 16, std::string("DRAG\n1,") + cn);
+    if (p != std::string::npos) text.replace(p, 16, std::string("DRAG\n1,") + drag);
   }
   if (var.ca1 > 0.0) {
     // MATE record 1 ends with STR(1) = 1 (word 10): CA1 is word 11.
@@ -157,15 +159,16 @@ TEST(DynamicsOrcaflex, BenchConfigurationIsWithinThreePercent) {
   }
 }
 
-// The A2 study (run with --gtest_also_run_disabled_tests; CA1=<F T> adds the damped row):
-// WD0050 A2 under numerical and damping variations. Measured (Debug, session 3), minimum and
-// maximum fairlead tension (kN) against OrcaFlex's 368.4 / 1563.7: Δt 0.05 8.5 / 1758;
-// Δt 0.01 8.6 / 1832; HHT α −0.05 8.9 / 1697; α −0.3 9.0 / 1657; Kelvin CA1 1.6e6 N·s (about
-// 10 % of the critical axial damping of a 10 m segment) 8.9 / 1648. The slack at the bottom
-// of the heave is not numerical (step, integrator damping) nor the undamped axial ringing.
-// It is the normal drag: A2_DRAG=0.685,2.01 (C_N halved) gives min 566-616 / max 1416-1433
-// on the same rows, A2_DRAG=0.685,1.005 577-626 / 1397-1425, A2_DRAG=1.37,1.005 (C_T halved)
-// 9.5-10.1 / 1650-2238: OrcaFlex's 368 / 1564 lies between full and half C_N.
+// The A2 study (run with --gtest_also_run_disabled_tests; CA1=<F T> adds the damped row; the
+// README's "OrcaFlex A2" table has the full set of figures, session 4):
+// WD0050 A2 under numerical and damping variations, min / max fairlead tension (kN) against
+// OrcaFlex's 368.4 / 1563.7: Δt 0.05 8.5 / 1758; Δt 0.01 8.6 / 1832; HHT α −0.3 9.0 / 1657;
+// Kelvin CA1 1.6e7 N·s (critical for a 10 m segment) 99 / 1646. The whole chain, grounded
+// part included, goes nearly slack at the bottom of the heave and the frictionless grounded
+// chain snaps; the minimum is not mesh-converged (5.2 at 82 elements, 126 at 164).
+// The drag: A1 hardly depends on it, A2 does. OrcaFlex's own chain line type for this line
+// (bar 0.14 m: normal 2.4 on d, axial 1.15 on an axial drag diameter d/π) is C_N 1.333 and
+// C_T 0.639 about 0.252 m; the last row runs it at every depth (600 m comes within 3 %).
 TEST(DynamicsOrcaflex, DISABLED_A2Study) {
   const ChainCase& c = kChainCases[0];
   std::vector<double> t, ref;
@@ -191,6 +194,22 @@ TEST(DynamicsOrcaflex, DISABLED_A2Study) {
     const Extremes e = RunChain(c, 5.0, row.method, row.dt, row.var);
     std::printf("%-10s min %8.1f (OF %6.1f) max %8.1f (OF %6.1f) steps %d\n", row.name, e.min_kn,
                 ref_min, e.max_kn, ref_max, e.steps);
+  }
+  // OrcaFlex's chain coefficients at every depth and motion.
+  for (const ChainCase& cc : kChainCases) {
+    for (const auto& [motion, amplitude] :
+         {std::pair<const char*, double>{"A1", 2.0}, {"A2", 5.0}}) {
+      std::vector<double> tt, rr;
+      ASSERT_TRUE(orcaflex::ReadReference(ReferencePath(cc, motion), &tt, &rr));
+      const double rmin = *std::min_element(rr.begin(), rr.end());
+      const double rmax = *std::max_element(rr.begin(), rr.end());
+      Variant wizard;
+      wizard.drag = "1.333,0.639";
+      const Extremes e = RunChain(cc, amplitude, DynamicMethod::kNewmarkIterated, 0.05, wizard);
+      std::printf("%s %s OrcaFlex chain drag: min %8.1f (%+6.2f%%) max %8.1f (%+6.2f%%)\n", cc.name,
+                  motion, e.min_kn, 100.0 * (e.min_kn / rmin - 1.0), e.max_kn,
+                  100.0 * (e.max_kn / rmax - 1.0));
+    }
   }
 }
 

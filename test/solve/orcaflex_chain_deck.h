@@ -37,18 +37,24 @@ constexpr double kChainEa = 1.674e9;
 constexpr double kWaterGamma = 1025.0 * 9.81;
 inline double ChainWeight() { return (390.0 - 1025.0 * M_PI * 0.252 * 0.252 / 4.0) * 9.81; }
 
-/// The inextensible catenary with touchdown 0.1 % longer than the chain, nodes evenly spaced
-/// (plane coordinates: x from the anchor, z up from the seabed).
-inline std::vector<std::array<double, 2>> GuessLayout(const ChainCase& c, int n) {
-  const double h = c.depth, total = c.length * 1.001;
+/// A guessed layout (what a user would draw): the inextensible catenary with touchdown whose
+/// total length is 0.1 % more than the chain's, nodes evenly spaced along it (so every element
+/// starts stretched). Plane coordinates: x from the anchor towards the fairlead, z up from the
+/// seabed. `span` anchor to fairlead horizontally, `depth` fairlead above the anchor, `length`
+/// the unstretched chain (L).
+inline std::vector<std::array<double, 2>> GuessLayout(double span, double depth, double length,
+                                                      int n) {
+  const double h = depth, total = length * 1.001;
   double lo = 1e-3, hi = 1e9;
   for (int i = 0; i < 400; ++i) {
     const double a = std::sqrt(lo * hi);
-    const double t = c.span - a * std::acosh(1.0 + h / a) + std::sqrt(h * h + 2.0 * h * a);
+    // total(a) = span − a·acosh(1 + h/a) + sqrt(h² + 2ha): from span + h (a → 0) down to
+    // span (a → ∞).
+    const double t = span - a * std::acosh(1.0 + h / a) + std::sqrt(h * h + 2.0 * h * a);
     (t > total ? lo : hi) = a;
   }
   const double a = std::sqrt(lo * hi);
-  const double grounded = c.span - a * std::acosh(1.0 + h / a);
+  const double grounded = span - a * std::acosh(1.0 + h / a);
   std::vector<std::array<double, 2>> p;
   for (int k = 0; k <= n; ++k) {
     const double s = total * k / n;
@@ -59,7 +65,7 @@ inline std::vector<std::array<double, 2>> GuessLayout(const ChainCase& c, int n)
       p.push_back({grounded + a * std::asinh(u / a), a * (std::sqrt(1.0 + u * u / (a * a)) - 1.0)});
     }
   }
-  p.back() = {c.span, h};
+  p.back() = {span, h};
   return p;
 }
 
@@ -77,7 +83,7 @@ inline std::string ChainDeck(const ChainCase& c, double amplitude, const std::st
   d += buf;
   std::snprintf(buf, sizeof buf, "LIMI\n1,%.17g,.001,,1\nLLOC\n1,2,%d\nNODE\n", -c.depth, n);
   d += buf;
-  const std::vector<std::array<double, 2>> p = GuessLayout(c, n);
+  const std::vector<std::array<double, 2>> p = GuessLayout(c.span, c.depth, c.length, n);
   for (int k = 0; k <= n; ++k) {
     std::snprintf(buf, sizeof buf, "%d,,%.17g,0,%.17g%s\n", k + 1, c.span - p[k][0],
                   p[k][1] - c.depth, k == 0 || k == n ? ",1,1,1" : ",0,1,0");

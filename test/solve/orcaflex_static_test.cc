@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "orcaflex_chain_deck.h"
 #include "reference/discrete_chain.h"
 #include "reference/elastic_catenary.h"
 #include "reference/solve_harness.h"
@@ -114,36 +115,6 @@ std::string CatenaryElementDeck(const MooringCase& c) {
 
 // --- The lumped chain on the seabed. ---
 
-/// A guessed layout (what a user would draw): the inextensible catenary with touchdown whose
-/// total length is 0.1 % more than the chain's, nodes evenly spaced along it (so every element
-/// starts stretched). Positions in the plane (x from the anchor towards the fairlead, z up
-/// from the seabed).
-std::vector<std::array<double, 2>> GuessLayout(const MooringCase& c, int n) {
-  const double h = c.depth, total = c.length * 1.001;
-  // total(a) = span − a·acosh(1 + h/a) + sqrt(h² + 2ha), increasing in a from span + ... :
-  // decreasing from span + h (a → 0) to span (a → ∞).
-  double lo = 1e-3, hi = 1e9;
-  for (int i = 0; i < 400; ++i) {
-    const double a = std::sqrt(lo * hi);
-    const double t = c.span - a * std::acosh(1.0 + h / a) + std::sqrt(h * h + 2.0 * h * a);
-    (t > total ? lo : hi) = a;
-  }
-  const double a = std::sqrt(lo * hi);
-  const double grounded = c.span - a * std::acosh(1.0 + h / a);
-  std::vector<std::array<double, 2>> p;
-  for (int k = 0; k <= n; ++k) {
-    const double s = total * k / n;
-    if (s <= grounded) {
-      p.push_back({s, 0.0});
-    } else {
-      const double u = s - grounded;
-      p.push_back({grounded + a * std::asinh(u / a), a * (std::sqrt(1.0 + u * u / (a * a)) - 1.0)});
-    }
-  }
-  p.back() = {c.span, h};
-  return p;
-}
-
 std::string LumpedChainDeck(const MooringCase& c, int n,
                             const char* solu = "SOLU,MNR,,1E-10,1E-10") {
   char buf[256];
@@ -153,7 +124,7 @@ std::string LumpedChainDeck(const MooringCase& c, int n,
   d += buf;
   std::snprintf(buf, sizeof buf, "LIMI\n1,%.17g,.001,,1\nLLOC\n1,2,%d\nNODE\n", -c.depth, n);
   d += buf;
-  const std::vector<std::array<double, 2>> p = GuessLayout(c, n);
+  const std::vector<std::array<double, 2>> p = orcaflex::GuessLayout(c.span, c.depth, c.length, n);
   for (int k = 0; k <= n; ++k) {
     // Deck frame: anchor at (span, 0, −depth), fairlead at the origin.
     std::snprintf(buf, sizeof buf, "%d,,%.17g,0,%.17g%s\n", k + 1, c.span - p[k][0],

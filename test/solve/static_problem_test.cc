@@ -12,39 +12,17 @@
 #include <string>
 #include <vector>
 
-#include "seadyn/deck/diagnostics.h"
-#include "seadyn/deck/reader.h"
-#include "seadyn/model/builder.h"
+#include "../deck_case.h"
 
 namespace seadyn::solve {
 namespace {
 
-struct Case {
-  deck::Diagnostics diags{"t.sdn"};
-  deck::Deck deck;
-  std::optional<model::BuildResult> built;
+using Case = test_support::DeckCase;
+using test_support::LoadDeck;
 
-  const model::Model& model() const { return built->model; }
-  const deck::Sao& sao(int i) const { return deck.problems[0].saos[static_cast<std::size_t>(i)]; }
-};
+std::unique_ptr<Case> Load(const std::string& text) { return LoadDeck(text); }
 
-std::unique_ptr<Case> Load(const std::string& text) {
-  auto c = std::make_unique<Case>();
-  c->deck = deck::ReadDeck(text, &c->diags);
-  if (c->deck.problems.empty()) {
-    ADD_FAILURE() << "no problem read:\n" << c->diags.FormatAll();
-    return c;
-  }
-  c->built = model::BuildModel(c->deck.problems[0].definition, &c->diags);
-  if (!c->built) ADD_FAILURE() << "build failed:\n" << c->diags.FormatAll();
-  return c;
-}
-
-std::string Join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const std::string& m : v) s += m + "\n";
-  return s;
-}
+std::string Join(const std::vector<std::string>& v) { return test_support::JoinLines(v); }
 
 // A 3-D structure with stretched straight elements of three laws (linear, power law b = 1.5,
 // a table), a compression element in compression, a slack element and a catenary element whose
