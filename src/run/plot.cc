@@ -264,8 +264,9 @@ struct LegendEntry {
   std::string color;
 };
 
-void DrawLegend(Svg* svg, const Panel& p, const std::string& heading,
-                const std::vector<LegendEntry>& entries) {
+/// Draws the legend right of panel `p`; returns the y coordinate below its last entry.
+double DrawLegend(Svg* svg, const Panel& p, const std::string& heading,
+                  const std::vector<LegendEntry>& entries) {
   const double x = p.px + p.pw + 16;
   double y = p.py + 4;
   svg->Raw("<g class=\"legend\">\n");
@@ -279,6 +280,7 @@ void DrawLegend(Svg* svg, const Panel& p, const std::string& heading,
     y += 18;
   }
   svg->Raw("</g>\n");
+  return y;
 }
 
 /// Colours along the output times: a perceptually ordered ramp (viridis, its yellow end
@@ -579,9 +581,11 @@ Figure ConfigFigure(const PProblem& p, const PAnalysis& a, const PlotOptions& o)
       }
     }
   }
-  DrawLegend(&svg, up, a.time_domain() ? "time" : "load factor", legend);
-  svg.Text(plan.px + plan.pw + 16, plan.py + 14, "same scale on", 12, "start");
-  svg.Text(plan.px + plan.pw + 16, plan.py + 30, "both axes", 12, "start");
+  const double legend_end = DrawLegend(&svg, up, a.time_domain() ? "time" : "load factor", legend);
+  // The note goes beside the plan, below the legend when the legend reaches that far.
+  const double note_y = std::max(plan.py, legend_end + 8.0);
+  svg.Text(plan.px + plan.pw + 16, note_y + 14, "same scale on", 12, "start");
+  svg.Text(plan.px + plan.pw + 16, note_y + 30, "both axes", 12, "start");
   fig.svg = svg.Finish(fig.title);
   return fig;
 }
