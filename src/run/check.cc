@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "seadyn/deck/record_reader.h"
+#include "seadyn/run/restart_file.h"
 
 namespace seadyn::run {
 
@@ -13,17 +14,7 @@ namespace {
 /// 3 DYN; 0 when it saves nothing.
 int SavedFile(const deck::Sao& sao) {
   if (!sao.save || sao.save->mode == deck::SaveMode::kNone) return 0;
-  switch (sao.type) {
-    case deck::SaoType::kDead:
-      return 1;
-    case deck::SaoType::kLive:
-    case deck::SaoType::kTsss:
-      return 2;
-    case deck::SaoType::kDyn:
-      return 3;
-    default:
-      return 0;
-  }
+  return RestartFileCode(sao.type);
 }
 
 }  // namespace
