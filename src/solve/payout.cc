@@ -785,10 +785,11 @@ bool Payout::RateAt(int end, double t, double* rate, std::string* why) {
 }
 
 bool Payout::PreviewLength(int index, double t0, double t1, const model::State& state, double* l0,
-                           std::string* why) {
+                           std::string* why, double* line_change) {
   const End& end = ends_[U(index)];
   const int e = end.payout_element;
   *l0 = state.unstretched_lengths[e];
+  if (line_change != nullptr) *line_change = 0.0;
   double r0 = 0.0;
   double r1 = 0.0;
   if (!RateAt(index, t0, &r0, why) || !RateAt(index, t1, &r1, why)) return false;
@@ -799,8 +800,28 @@ bool Payout::PreviewLength(int index, double t0, double t1, const model::State& 
   } else if (delta < 0.0 && line + delta < end.min_length) {
     delta = std::min(0.0, end.min_length - line);
   }
+  if (line_change != nullptr) *line_change = delta;
   const double floor = options_.min_element_length * (end.amaxl > 0.0 ? end.amaxl : end.start_l0);
   *l0 = std::max(*l0 + delta, delta < 0.0 ? floor : 0.0);
+  return true;
+}
+
+Payout::Snapshot::Snapshot() = default;
+Payout::Snapshot::Snapshot(const Snapshot&) = default;
+Payout::Snapshot::Snapshot(Snapshot&&) noexcept = default;
+Payout::Snapshot& Payout::Snapshot::operator=(const Snapshot&) = default;
+Payout::Snapshot& Payout::Snapshot::operator=(Snapshot&&) noexcept = default;
+Payout::Snapshot::~Snapshot() = default;
+
+Payout::Snapshot Payout::Save() const {
+  Snapshot s;
+  s.ends_ = ends_;
+  return s;
+}
+
+bool Payout::Restore(const Snapshot& snapshot) {
+  if (snapshot.ends_.size() != ends_.size()) return false;
+  ends_ = snapshot.ends_;
   return true;
 }
 

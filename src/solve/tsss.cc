@@ -32,6 +32,16 @@ constexpr double kDivergenceGrowth = 1e4;
 /// Divergence: this many successive residual norm increases above |RERR|.
 constexpr int kRepeatedIncreases = 4;
 
+/// The end of element `e` (0-based) that is not node `n`, or −1 when `e` does not end at `n`.
+int OtherNode(const model::Model& m, int e, int n) {
+  const model::Element& el = m.elements[static_cast<std::size_t>(e)];
+  const int a = el.nodes[0].index();
+  const int b = el.nodes[1].index();
+  if (a == n) return b;
+  if (b == n) return a;
+  return -1;
+}
+
 /// One MOVE component's motion through the run.
 struct Motion {
   PrescribedComponent spec;  ///< spec.component: where the motion is now (payout moves it)
@@ -106,7 +116,7 @@ class TsssRun {
       Message(label_ + ", SOLU record, word 2 (SOPTN): TSSS solves each step by MNR (" +
               std::string(deck::Keyword(sao_.method)) + " is not used)");
     }
-    if (!sao_.payo.empty()) own_model_ = input_model_;
+    if (!sao_.payo.empty()) own_model_ = std::make_unique<model::Model>(input_model_);
     StaticContext pctx = context_;
     pctx.label = label_;
     pctx.start_load_factor = 0.0;
@@ -160,6 +170,7 @@ class TsssRun {
     x_ = problem_->start_positions();
     for (const Motion& mo : moves_) x_[mo.spec.component] = mo.x;
     PrepareProblem();
+    x_old_ = x_;
     return true;
   }
 
@@ -170,7 +181,6 @@ class TsssRun {
     rhs_.resize(nc);
     delta_.resize(nc);
     velocities_ = Eigen::VectorXd::Zero(nc);
-    x_old_ = x_;
     SparseMatrix k = problem_->MakeTangentMatrix();
     k_.swap(k);
     diagonal_slot_.assign(static_cast<std::size_t>(nc), -1);
@@ -294,6 +304,10 @@ class TsssRun {
     }
     x_ = x_old_;
     for (const Motion& mo : trial_moves) x_[mo.spec.component] = mo.x;
+    if (!PredictPayout(t1, &trial_moves)) {
+      payout_failed_ = true;  // a user TFUN or the rebuild: not cured by a shorter step
+      return false;
+    }
     problem_->ImposeLimits(&x_);
     if (!Evaluate(t1, h, x_, &why)) {
       Message(why);
@@ -372,97 +386,279 @@ class TsssRun {
             Real(r1) + " " + Real(d1) + " KOUNT = " + Num(kount));
   }
 
-  /// The payout elements' unstretched lengths at t1 (Payout::PreviewLength) set into the
-  /// problem for the step's equilibrium, their lengths at t_ kept in payout_l0_. Solving the
-  /// step with the lengths at t_ lags the payout by rate·Δt and, at a mitosis, puts the new
-  /// node between two slack elements (table 8-9's DT 100 s: 200 ft of line, no convergence).
-  bool PreviewPayout(double t1) {
-    if (!payout_) return true;
-    std::string why;
-    const model::State s = problem_->MakeState(t_, x_old_);
-    payout_l0_.assign(static_cast<std::size_t>(payout_->end_count()), 0.0);
-    for (int i = 0; i < payout_->end_count(); ++i) {
-      const int e = payout_->status(i).payout_element.index();
-      payout_l0_[static_cast<std::size_t>(i)] = s.unstretched_lengths[e];
-      double l0 = 0.0;
-      if (!payout_->PreviewLength(i, t_, t1, s, &l0, &why)) {
-        Message(why);
+  /// Whether every node of the part of the line that hangs from payout node `p` through its
+  /// payout element's inner node `b` (the nodes reached from `b` by active elements without
+  /// passing `p`) is a plain node free in all three components (no code 1-3, no MOVE, not
+  /// held by a limit, no body pair or slave): the line below the payout point is carried by
+  /// the payout element alone. Fills `nodes` with that part (empty when it is not).
+  bool HangingPart(const model::Model& m, const model::State& s, const std::vector<Motion>& moves,
+                   int b, int p, std::vector<int>* nodes) const {
+    nodes->clear();
+    const int nn = m.node_count();
+    if (b < 0 || b >= nn || b == p) return false;
+    std::vector<char> prescribed(static_cast<std::size_t>(nn), 0);
+    for (const Motion& mo : moves) prescribed[static_cast<std::size_t>(mo.spec.component / 3)] = 1;
+    std::vector<std::vector<int>> adjacent(static_cast<std::size_t>(nn));
+    for (int e = 0; e < m.element_count(); ++e) {
+      if (!s.active[static_cast<std::size_t>(e)]) continue;
+      const model::Element& el = m.elements[static_cast<std::size_t>(e)];
+      adjacent[static_cast<std::size_t>(el.nodes[0].index())].push_back(el.nodes[1].index());
+      adjacent[static_cast<std::size_t>(el.nodes[1].index())].push_back(el.nodes[0].index());
+    }
+    std::vector<char> seen(static_cast<std::size_t>(nn), 0);
+    seen[static_cast<std::size_t>(b)] = 1;
+    nodes->push_back(b);
+    bool left_payout_element = false;  // b's one link to p is the payout element itself
+    for (std::size_t k = 0; k < nodes->size(); ++k) {
+      const int n = (*nodes)[k];
+      const auto un = static_cast<std::size_t>(n);
+      bool free = m.nodes[un].role == model::NodeRole::kPoint && !prescribed[un];
+      for (int j = 0; j < 3 && free; ++j) {
+        free = s.fixity[static_cast<std::size_t>(3 * n + j)] == model::Constraint::kFree;
+      }
+      if (!free) {
+        nodes->clear();
         return false;
       }
-      problem_->SetUnstretchedLength(e, l0);
+      for (int q : adjacent[un]) {
+        if (q == p) {
+          // A second path to the payout point (a loop): not a hanging part.
+          if (n != b || left_payout_element) {
+            nodes->clear();
+            return false;
+          }
+          left_payout_element = true;
+          continue;
+        }
+        if (!seen[static_cast<std::size_t>(q)]) {
+          seen[static_cast<std::size_t>(q)] = 1;
+          nodes->push_back(q);
+        }
+      }
     }
     return true;
   }
 
-  /// Undoes PreviewPayout (a failed step).
-  void UndoPreview() {
-    if (!payout_) return;
-    for (int i = 0; i < payout_->end_count(); ++i) {
-      const int e = payout_->status(i).payout_element.index();
-      problem_->SetUnstretchedLength(e, payout_l0_[static_cast<std::size_t>(i)]);
-    }
+  /// Moves the hanging part below payout node `p` (HangingPart through `b`) rigidly by the
+  /// distance `along` in the direction `direction` (the payout element's chord p → b) in
+  /// `s`'s positions. False (nothing moved) when that part is supported elsewhere or the
+  /// chord has no length.
+  bool CarryLine(const model::Model& m, model::State* s, const std::vector<Motion>& moves, int b,
+                 int p, double along, const Eigen::Vector3d& direction) const {
+    if (along == 0.0) return true;
+    std::vector<int> part;
+    if (!HangingPart(m, *s, moves, b, p, &part)) return false;
+    const double norm = direction.norm();
+    if (!(norm > 0.0) || !std::isfinite(norm)) return false;
+    const Eigen::Vector3d d = (along / norm) * direction;
+    for (int n : part) s->positions.segment<3>(3 * n) += d;
+    return true;
   }
 
-  /// Payout over [t_, t1] after the step converged at t1 (x_): the payout elements' lengths,
-  /// and the events due at t1 on the converged state (a new node on the chord at the line's
-  /// strain), with a rebuild after an event.
-  bool AdvancePayout(double t1) {
+  /// The payout part of a step to t1, before its Newton iteration (each TSSS step is a LIVE
+  /// solution from the previous state with the new unstretched lengths, the moved nodes and
+  /// the loads at t1). The predictor, from the converged state at t_ (x_ holds it with the
+  /// MOVE components at t1):
+  ///  1. Each end's payout element gets its length at t1 (Payout::PreviewLength) and the part
+  ///     of the line hanging from it (HangingPart: everything below the payout element's inner
+  ///     node, carried by the payout element alone) is moved rigidly away from the payout
+  ///     point along the payout element by Δl0·(l/l0), Δl0 the line length paid out over the
+  ///     step (negative: reel-in, towards the payout point) and l/l0 the payout element's
+  ///     stretch at t_: the payout element keeps its strain (its tension), every other element
+  ///     its length. Without it a step paying out more than the payout element's stretch
+  ///     (l − l0) starts from a slack payout element with everything below it unsupported, and
+  ///     the tangent is singular (EQUATION DECOMPOSITION FAILED). A part that is supported
+  ///     elsewhere (a node with a code 1-3, a MOVE, a limit, a body pair or slave: an anchored
+  ///     line) is not moved: its own supports carry it while the payout element goes slack.
+  ///  2. Payout::Advance then performs the events due at t1 on this predicted configuration
+  ///     (before the iteration, so that every output frame is the equilibrium of the topology
+  ///     it shows): a mitosis places the new node on the taut, carried payout element's
+  ///     chord; a reel-in merge puts the inner node at the payout point (7.1.11 note 3).
+  ///  3. When the line length Advance changed differs from step 1's (a reel-in merged past the
+  ///     payout element's own length, or stopped at the minimum element length), the part
+  ///     hanging from the payout element now is moved by the difference, the same way.
+  ///  4. The backward-Euler velocities (drag) take the nodes that changed place as material
+  ///     points: the node at a division point from the material point of the old payout
+  ///     element at t_ at the same unstretched distance from its inner node (the payout point
+  ///     when that material was still on the winch), the new payout node from the payout
+  ///     point, a reel-in node from the payout point.
+  /// A topology change rebuilds the StaticProblem on a copy of the model; the Payout's own
+  /// state is snapshotted. A step that fails undoes all of it (UndoPayoutStep) before it is
+  /// halved; CommitPayoutStep keeps it once the step converged.
+  bool PredictPayout(double t1, std::vector<Motion>* moves) {
+    step_rebuilt_ = false;
+    step_counts_changed_ = false;
+    pending_messages_.clear();
     if (!payout_) return true;
     std::string why;
-    model::State s = problem_->MakeState(t1, x_);
-    for (int i = 0; i < payout_->end_count(); ++i) {
+    snapshot_ = payout_->Save();
+    x_old_saved_ = x_old_;
+    predicting_ = true;
+    const model::Model& m = model();
+    model::State s = problem_->MakeState(t_, x_);
+    const int ends = payout_->end_count();
+    payout_l0_.assign(static_cast<std::size_t>(ends), 0.0);
+    for (int i = 0; i < ends; ++i) {
       const int e = payout_->status(i).payout_element.index();
-      s.unstretched_lengths[e] = payout_l0_[static_cast<std::size_t>(i)];
+      payout_l0_[static_cast<std::size_t>(i)] = s.unstretched_lengths[e];
     }
+    std::vector<double> stretch(static_cast<std::size_t>(ends), 1.0);
+    std::vector<double> carried(static_cast<std::size_t>(ends), 0.0);
+    std::vector<double> paid(static_cast<std::size_t>(ends), 0.0);
+    for (int i = 0; i < ends; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      const PayoutEndStatus st = payout_->status(i);
+      const int e = st.payout_element.index();
+      const int p = st.payout_node.index();
+      paid[ui] = st.paid_out;
+      double l0 = 0.0;
+      double change = 0.0;
+      if (!payout_->PreviewLength(i, t_, t1, s, &l0, &why, &change)) {
+        Message(why);
+        return false;
+      }
+      const int b = OtherNode(m, e, p);
+      if (b < 0) continue;
+      const Eigen::Vector3d chord = x_old_.segment<3>(3 * b) - x_old_.segment<3>(3 * p);
+      if (payout_l0_[ui] > 0.0 && chord.norm() > 0.0) stretch[ui] = chord.norm() / payout_l0_[ui];
+      if (CarryLine(m, &s, *moves, b, p, change * stretch[ui], chord)) carried[ui] = change;
+    }
+    trial_model_ = std::make_unique<model::Model>(m);
     PayoutReport report;
-    if (!payout_->Advance(t_, t1, &*own_model_, &s, &report, &why)) {
+    if (!payout_->Advance(t_, t1, trial_model_.get(), &s, &report, &why)) {
       Message(why);
       return false;
     }
-    for (const PayoutEvent& ev : report.events) Message(ev.message);
-    if (!report.topology_changed()) {
-      for (int i = 0; i < payout_->end_count(); ++i) {
-        const int e = payout_->status(i).payout_element.index();
-        problem_->SetUnstretchedLength(e, s.unstretched_lengths[e]);
-      }
-      return true;
-    }
-    if (report.counts_changed()) grown_ = true;
-    topology_changed_ = true;
+    for (const PayoutEvent& ev : report.events) pending_messages_.push_back(ev.message);
     // A MOVE of the payout node passes to the new payout node.
     for (const PayoutEvent& ev : report.events) {
       if (ev.old_payout_node == ev.new_payout_node) continue;
-      for (Motion& mo : moves_) {
+      for (Motion& mo : *moves) {
         if (mo.spec.component / 3 == ev.old_payout_node.index()) {
           mo.spec.component = 3 * ev.new_payout_node.index() + mo.spec.component % 3;
         }
       }
     }
-    // Rebuild on the changed model from the state at t_ (MOVE components keep their values).
+    // 3. The rest of the line length change (reel-in merges, the minimum length).
+    for (int i = 0; i < ends; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      const PayoutEndStatus st = payout_->status(i);
+      const double rest = (st.paid_out - paid[ui]) - carried[ui];
+      if (rest == 0.0) continue;
+      const int p = st.payout_node.index();
+      const int b = OtherNode(*trial_model_, st.payout_element.index(), p);
+      if (b < 0) continue;
+      const Eigen::Vector3d chord = s.positions.segment<3>(3 * b) - s.positions.segment<3>(3 * p);
+      CarryLine(*trial_model_, &s, *moves, b, p, rest * stretch[ui], chord);
+    }
+    if (!report.topology_changed()) {
+      trial_model_.reset();
+      for (int i = 0; i < ends; ++i) {
+        const int e = payout_->status(i).payout_element.index();
+        problem_->SetUnstretchedLength(e, s.unstretched_lengths[e]);
+      }
+      x_ = s.positions;
+      return true;
+    }
+    // 4. The nodes that changed place, as material points (for the drag velocities).
+    if (x_old_.size() < s.positions.size()) {
+      const Eigen::Index n0 = x_old_.size();
+      x_old_.conservativeResize(s.positions.size());
+      x_old_.tail(s.positions.size() - n0) = s.positions.tail(s.positions.size() - n0);
+    }
+    for (const PayoutEvent& ev : report.events) {
+      const int po = ev.old_payout_node.index();
+      const int pn = ev.new_payout_node.index();
+      const Eigen::Vector3d winch = x_old_.segment<3>(3 * po);
+      switch (ev.kind) {
+        case PayoutEventKind::kMitosis:
+        case PayoutEventKind::kGrowth:
+        case PayoutEventKind::kReuse: {
+          const int n = ev.node.index();
+          const int e = ev.old_payout_element.index();
+          const int b = OtherNode(*trial_model_, e, n);
+          const double l0_old = payout_l0_[static_cast<std::size_t>(ev.end)];
+          const double frac = l0_old > 0.0 ? std::min(s.unstretched_lengths[e] / l0_old, 1.0) : 1.0;
+          if (b >= 0) {
+            const Eigen::Vector3d xb = x_old_.segment<3>(3 * b);
+            x_old_.segment<3>(3 * n) = xb + frac * (winch - xb);
+          }
+          if (pn != n) x_old_.segment<3>(3 * pn) = winch;
+          break;
+        }
+        case PayoutEventKind::kReelIn:
+          x_old_.segment<3>(3 * pn) = winch;
+          x_old_.segment<3>(3 * ev.node.index()) = s.positions.segment<3>(3 * ev.node.index());
+          break;
+        default:
+          break;
+      }
+    }
+    // Rebuild on the changed model (MOVE components keep their start-of-SAO values).
     StaticContext pctx = context_;
     pctx.label = label_;
     pctx.start_load_factor = 0.0;
     Summary failure;
+    backup_problem_.emplace(std::move(*problem_));
     problem_.reset();
-    problem_ = StaticProblem::Create(model(), sao_, pctx, s, &failure);
+    step_rebuilt_ = true;
+    step_counts_changed_ = report.counts_changed();
+    problem_ = StaticProblem::Create(*trial_model_, sao_, pctx, s, &failure);
     if (!problem_) {
-      for (std::string& m : failure.messages) Message(std::move(m));
+      for (std::string& msg : failure.messages) Message(std::move(msg));
       return false;
     }
-    for (const Motion& mo : moves_) {
+    for (const Motion& mo : *moves) {
       if (mo.spec.component != mo.deck_component) {
         problem_->MovePrescribed(mo.deck_component / 3, mo.spec.component / 3);
       }
     }
     x_ = s.positions;
-    for (const Motion& mo : moves_) x_[mo.spec.component] = mo.x;
+    for (const Motion& mo : *moves) x_[mo.spec.component] = mo.x;
     PrepareProblem();
-    // The forces at the new configuration (for the frame's reactions; nodes at rest).
-    if (!Evaluate(t1, t1 > t_ ? t1 - t_ : 1.0, x_, &why)) {
-      Message(why);
-      return false;
-    }
     return true;
+  }
+
+  /// Undoes PredictPayout (a failed step): the Payout's state, the problem, the lengths and the
+  /// velocities' reference positions.
+  void UndoPayoutStep() {
+    pending_messages_.clear();
+    if (!payout_ || !predicting_) return;
+    predicting_ = false;
+    payout_->Restore(snapshot_);
+    if (step_rebuilt_) {
+      problem_.reset();
+      if (backup_problem_) {
+        problem_.emplace(std::move(*backup_problem_));
+        backup_problem_.reset();
+      }
+      PrepareProblem();
+    } else if (payout_l0_.size() == static_cast<std::size_t>(payout_->end_count())) {
+      for (int i = 0; i < payout_->end_count(); ++i) {
+        problem_->SetUnstretchedLength(payout_->status(i).payout_element.index(),
+                                       payout_l0_[static_cast<std::size_t>(i)]);
+      }
+    }
+    x_old_ = x_old_saved_;
+    trial_model_.reset();
+    step_rebuilt_ = false;
+  }
+
+  /// Keeps PredictPayout's changes once the step converged: the event messages, the changed
+  /// model.
+  void CommitPayoutStep() {
+    if (!payout_) return;
+    predicting_ = false;
+    for (std::string& msg : pending_messages_) Message(std::move(msg));
+    pending_messages_.clear();
+    if (step_rebuilt_) {
+      backup_problem_.reset();
+      own_model_.swap(trial_model_);  // the problem refers to the model object, not the pointer
+      topology_changed_ = true;
+      if (step_counts_changed_) grown_ = true;
+    }
+    trial_model_.reset();
+    step_rebuilt_ = false;
   }
 
   void Loop() {
@@ -476,16 +672,9 @@ class TsssRun {
     while (t_ < tmax_) {
       double t1 = std::min(t_ + dt_, tmax_);
       if (tmax_ - t1 < 1e-9 * dt_) t1 = tmax_;
-      if (!PreviewPayout(t1)) {
-        failed_ = true;
-        return;
-      }
       problem_->SaveLimits();
       if (Step(t1, first)) {
-        if (!AdvancePayout(t1)) {
-          failed_ = true;
-          return;
-        }
+        CommitPayoutStep();
         t_ = t1;
         x_old_ = x_;
         ++result_.steps;
@@ -517,9 +706,13 @@ class TsssRun {
         }
         continue;
       }
+      UndoPayoutStep();
       problem_->RestoreLimits();
-      UndoPreview();
       x_ = x_old_;
+      if (payout_failed_) {
+        failed_ = true;
+        return;
+      }
       if (reductions >= options_.konvrt) {
         Message("DIVERGENCE ON STEP " + Num(result_.steps + 1) + " AT T = " + Real(t1));
         failed_ = true;
@@ -563,17 +756,27 @@ class TsssRun {
   const StaticContext& context_;
   model::State state_;
   std::string label_;
-  std::optional<model::Model> own_model_;
+  // The model as changed by payout (PAYO only); the problem refers to the object, so the
+  // pointers are swapped, never the models.
+  std::unique_ptr<model::Model> own_model_;
+  std::unique_ptr<model::Model> trial_model_;  // PredictPayout's copy for the step's events
   std::optional<StaticProblem> problem_;
+  std::optional<StaticProblem> backup_problem_;  // the problem at t_ while a rebuilt one is tried
   std::optional<Payout> payout_;
+  Payout::Snapshot snapshot_;                  // the Payout at t_ (PredictPayout)
+  std::vector<std::string> pending_messages_;  // the step's event messages, kept on success
   std::vector<Motion> moves_;
-  std::vector<double> payout_l0_;  // the payout elements' lengths at t_ (PreviewPayout)
+  std::vector<double> payout_l0_;  // the payout elements' lengths at t_ (PredictPayout)
+  bool step_rebuilt_ = false;
+  bool step_counts_changed_ = false;
+  bool payout_failed_ = false;
+  bool predicting_ = false;  // PredictPayout's changes are in place (not committed or undone)
   StaticOptions options_;
   TsssResult result_;
   SparseMatrix k_;
   std::unique_ptr<SparseSolver> solver_;
   std::vector<int> diagonal_slot_;
-  Eigen::VectorXd x_, x_old_, r_, rhs_, delta_, velocities_;
+  Eigen::VectorXd x_, x_old_, x_old_saved_, r_, rhs_, delta_, velocities_;
   double t_ = 0.0;
   double tmax_ = 0.0;
   double dt_ = 0.0;

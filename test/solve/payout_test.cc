@@ -20,9 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "seadyn/deck/diagnostics.h"
-#include "seadyn/deck/reader.h"
-#include "seadyn/model/builder.h"
+#include "../deck_case.h"
 #include "seadyn/solve/mass.h"
 #include "seadyn/solve/static_solver.h"
 #include "seadyn/solve/stepper.h"
@@ -39,38 +37,15 @@ constexpr Constraint k1 = Constraint::kFixed;
 constexpr Constraint k2 = Constraint::kPayoutReserved;
 constexpr Constraint k3 = Constraint::kFixedNoRelease;
 
-struct Case {
-  deck::Diagnostics diags{"t.sdn"};
-  deck::Deck deck;
-  std::optional<model::BuildResult> built;
-  model::Model& model() { return built->model; }
-  model::State& state() { return built->state; }
-  const deck::Sao& sao(int i) const { return deck.problems[0].saos[static_cast<std::size_t>(i)]; }
-};
-
-std::unique_ptr<Case> Load(const std::string& text) {
-  auto c = std::make_unique<Case>();
-  c->deck = deck::ReadDeck(text, &c->diags);
-  if (c->deck.problems.empty()) {
-    ADD_FAILURE() << "no problem read:\n" << c->diags.FormatAll();
-    return c;
-  }
-  c->built = model::BuildModel(c->deck.problems[0].definition, &c->diags);
-  if (!c->built) ADD_FAILURE() << "build failed:\n" << c->diags.FormatAll();
-  return c;
-}
+using test_support::DeckCase;
+using test_support::JoinLines;
+using test_support::LoadDeck;
 
 std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-std::string Join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const std::string& m : v) s += m + "\n";
-  return s;
 }
 
 std::string Fmt(double v) {
@@ -84,7 +59,7 @@ std::array<Constraint, 3> Codes(const model::State& s, int node) {
           s.constraint(NodeId{node}, 2)};
 }
 
-std::optional<Payout> Make(Case& c, int sao, Summary* failure,
+std::optional<Payout> Make(DeckCase& c, int sao, Summary* failure,
                            const PayoutOptions& options = PayoutOptions{}) {
   StaticContext ctx;
   ctx.diags = &c.diags;
@@ -101,8 +76,9 @@ double Strain(const model::Model& m, const model::State& s, int element) {
 // ---------------------------------------------------------------------------------------------
 // Example 8.4 (config/decks/payout_dyn.sdn): PAYO,5,4,2,5000,1,1.
 
-std::unique_ptr<Case> Example84() {
-  return Load(ReadFile(std::filesystem::path(SEADYN_SOURCE_DIR) / "config/decks/payout_dyn.sdn"));
+std::unique_ptr<DeckCase> Example84() {
+  return LoadDeck(
+      ReadFile(std::filesystem::path(SEADYN_SOURCE_DIR) / "config/decks/payout_dyn.sdn"), true);
 }
 
 TEST(PayoutTest, Example84EndFromThePayoRecord) {
@@ -110,7 +86,7 @@ TEST(PayoutTest, Example84EndFromThePayoRecord) {
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<Payout> p = Make(*c, 1, &failure);
-  ASSERT_TRUE(p) << Join(failure.messages);
+  ASSERT_TRUE(p) << JoinLines(failure.messages);
   ASSERT_EQ(p->end_count(), 1);
   const PayoutEndStatus s = p->status(0);
   EXPECT_EQ(s.payout_node.number, 5);
@@ -127,6 +103,72 @@ TEST(PayoutTest, Example84EndFromThePayoRecord) {
   EXPECT_EQ(Codes(c->state(), 5), (std::array<Constraint, 3>{k2, k2, k2}));
 }
 
+// TSSS performs a step's events before its Newton iteration and undoes them when the step
+// fails (solve/tsss.cc): Payout::Save / Restore, and PreviewLength's line length change.
+TEST(PayoutTest, SnapshotRestoreUndoesAnAdvanceWithItsMitosis) {
+  auto c = Example84();
+  ASSERT_TRUE(c->built);
+  Summary failure;
+  std::optional<Payout> p = Make(*c, 1, &failure);
+  ASSERT_TRUE(p) << JoinLines(failure.messages);
+  model::Model& m = c->built->model;
+  model::State& s = c->built->state;
+  PayoutReport report;
+  std::string why;
+  // 2 ft/s in steps of 100 s (table 8-9's TSSS): element 4 (11004.7 ft) reaches AMAXL + its
+  // start length exactly at 2500 s and splits on the step to 2600 s.
+  for (int step = 1; step <= 25; ++step) {
+    ASSERT_TRUE(p->Advance((step - 1) * 100.0, step * 100.0, &m, &s, &report, &why)) << why;
+    ASSERT_TRUE(report.events.empty()) << report.events[0].message;
+  }
+  const model::Model m0 = m;
+  const model::State s0 = s;
+  const PayoutEndStatus before = p->status(0);
+  const Payout::Snapshot snapshot = p->Save();
+  double l0 = 0.0;
+  double change = 0.0;
+  ASSERT_TRUE(p->PreviewLength(0, 2500.0, 2600.0, s, &l0, &why, &change)) << why;
+  EXPECT_DOUBLE_EQ(change, 200.0);
+  EXPECT_DOUBLE_EQ(l0, s.unstretched_lengths[3] + 200.0);
+  ASSERT_TRUE(p->Advance(2500.0, 2600.0, &m, &s, &report, &why)) << why;
+  ASSERT_EQ(report.events.size(), 1u);
+  EXPECT_EQ(report.events[0].kind, PayoutEventKind::kMitosis);
+  const std::string message = report.events[0].message;
+  EXPECT_EQ(p->status(0).mitoses, 1);
+  EXPECT_EQ(p->status(0).payout_node.number, 6);
+  EXPECT_EQ(p->status(0).payout_element.number, 5);
+
+  ASSERT_TRUE(p->Restore(snapshot));
+  const PayoutEndStatus after = p->status(0);
+  EXPECT_EQ(after.payout_node, before.payout_node);
+  EXPECT_EQ(after.payout_element, before.payout_element);
+  EXPECT_EQ(after.line_length, before.line_length);
+  EXPECT_EQ(after.paid_out, before.paid_out);
+  EXPECT_EQ(after.growth_available, before.growth_available);
+  EXPECT_EQ(after.reel_in_available, before.reel_in_available);
+  EXPECT_EQ(after.mitoses, 0);
+  // The same step again from the same model and state: the same mitosis.
+  m = m0;
+  s = s0;
+  ASSERT_TRUE(p->Advance(2500.0, 2600.0, &m, &s, &report, &why)) << why;
+  ASSERT_EQ(report.events.size(), 1u);
+  EXPECT_EQ(report.events[0].message, message);
+  EXPECT_EQ(p->status(0).mitoses, 1);
+
+  // Reel-in: the line length change can exceed the payout element's own length (a merge
+  // follows in Advance), which the previewed l0 cannot show (held at the minimum length,
+  // 1e-3 AMAXL).
+  ASSERT_TRUE(p->Restore(snapshot));
+  m = m0;
+  s = s0;
+  ASSERT_TRUE(p->SetRate(0, -200.0));
+  ASSERT_GT(p->status(0).line_length, 20000.0);
+  ASSERT_LT(s.unstretched_lengths[3], 20000.0);
+  ASSERT_TRUE(p->PreviewLength(0, 2500.0, 2600.0, s, &l0, &why, &change)) << why;
+  EXPECT_DOUBLE_EQ(change, -20000.0);
+  EXPECT_DOUBLE_EQ(l0, 5.0);
+}
+
 // Drives node 5 as the ship does (1 ft/s in +X) and node 4 with some velocity, then pays out
 // at 2 ft/s in steps of 0.7 s: the mitosis comes on the step that takes element 4's l0 above
 // AMAXL + its start length (rule A: first mitosis), at T = 3572 × 0.7 = 2500.4.
@@ -135,9 +177,9 @@ TEST(PayoutTest, Example84MitosisIsConsistent) {
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<Payout> p = Make(*c, 1, &failure);
-  ASSERT_TRUE(p) << Join(failure.messages);
-  model::Model& m = c->model();
-  model::State& s = c->state();
+  ASSERT_TRUE(p) << JoinLines(failure.messages);
+  model::Model& m = c->built->model;
+  model::State& s = c->built->state;
   const double l0_start = s.unstretched_lengths[3];
   const double l0_3 = s.unstretched_lengths[2];
   const MassOptions mass_options;
@@ -261,9 +303,9 @@ TEST(PayoutTest, Example84ReelInReversesTheMitosis) {
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<Payout> p = Make(*c, 1, &failure);
-  ASSERT_TRUE(p) << Join(failure.messages);
-  model::Model& m = c->model();
-  model::State& s = c->state();
+  ASSERT_TRUE(p) << JoinLines(failure.messages);
+  model::Model& m = c->built->model;
+  model::State& s = c->built->state;
   const double l0_start = s.unstretched_lengths[3];
   PayoutReport report;
   std::string why;
@@ -328,9 +370,9 @@ TEST(PayoutTest, Example84ReelInToTheEndOfTheChain) {
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<Payout> p = Make(*c, 1, &failure);
-  ASSERT_TRUE(p) << Join(failure.messages);
-  model::Model& m = c->model();
-  model::State& s = c->state();
+  ASSERT_TRUE(p) << JoinLines(failure.messages);
+  model::Model& m = c->built->model;
+  model::State& s = c->built->state;
   const double l3 = s.unstretched_lengths[2];
   const double l4 = s.unstretched_lengths[3];
   const Eigen::Vector3d ship = s.position(NodeId{5});
@@ -369,16 +411,16 @@ TEST(PayoutTest, Example84ReelInToTheEndOfTheChain) {
 // Table 8-9 (TSSS, DT 100): 2 ft/s x 100 s steps reach AMAXL + the start length exactly at
 // T = 2500; the mitosis comes when it is exceeded, at T = 2600 (one mitosis up to TMAX 4000).
 TEST(PayoutTest, Table89TsssStepsSplitOnceAfterTheThreshold) {
-  auto c =
-      Load(ReadFile(std::filesystem::path(SEADYN_SOURCE_DIR) / "config/decks/payout_tsss.sdn"));
+  auto c = LoadDeck(
+      ReadFile(std::filesystem::path(SEADYN_SOURCE_DIR) / "config/decks/payout_tsss.sdn"), true);
   ASSERT_TRUE(c->built);
   ASSERT_EQ(c->sao(1).type, deck::SaoType::kTsss);
   Summary failure;
   std::optional<Payout> p = Make(*c, 1, &failure);
-  ASSERT_TRUE(p) << Join(failure.messages);
+  ASSERT_TRUE(p) << JoinLines(failure.messages);
   EXPECT_EQ(p->end_label(0), "TSSS subanalysis, PAYO record 1");
-  model::Model& m = c->model();
-  model::State& s = c->state();
+  model::Model& m = c->built->model;
+  model::State& s = c->built->state;
   const double l0_start = s.unstretched_lengths[3];
   PayoutReport report;
   std::string why;
@@ -411,13 +453,13 @@ const char* const kChain =
     "END\n";
 
 TEST(PayoutTest, ReservedNodesTakeTheirCodesAndElementsEnterInOrder) {
-  auto c = Load(kChain);
+  auto c = LoadDeck(kChain, true);
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<Payout> p = Make(*c, 0, &failure);
-  ASSERT_TRUE(p) << Join(failure.messages);
-  model::Model& m = c->model();
-  model::State& s = c->state();
+  ASSERT_TRUE(p) << JoinLines(failure.messages);
+  model::Model& m = c->built->model;
+  model::State& s = c->built->state;
   ASSERT_DOUBLE_EQ(s.unstretched_lengths[0], 100.0);
   PayoutReport report;
   std::string why;
@@ -486,13 +528,13 @@ TEST(PayoutTest, ReservedNodesTakeTheirCodesAndElementsEnterInOrder) {
 TEST(PayoutTest, RateVariedByATimeFunction) {
   const std::string deck =
       std::string(kChain).replace(std::string(kChain).find("NODE"), 0, "TFUN\n7,1,0,0,10,1\n");
-  auto c = Load(deck);
+  auto c = LoadDeck(deck, true);
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<Payout> p = Make(*c, 1, &failure);
-  ASSERT_TRUE(p) << Join(failure.messages);
-  model::Model& m = c->model();
-  model::State& s = c->state();
+  ASSERT_TRUE(p) << JoinLines(failure.messages);
+  model::Model& m = c->built->model;
+  model::State& s = c->built->state;
   PayoutReport report;
   std::string why;
   double rate = 0.0;
@@ -553,13 +595,13 @@ TEST(PayoutTest, BadPayoRecordsNameTheRecordAndWord) {
     std::string deck = kChain;
     const std::size_t at = deck.find("PAYO,2,1,10,30,3\n");
     deck.replace(at, std::string("PAYO,2,1,10,30,3").size(), ec.payo);
-    auto c = Load(deck);
+    auto c = LoadDeck(deck, true);
     ASSERT_TRUE(c->built);
     Summary failure;
     std::optional<Payout> p = Make(*c, 0, &failure);
     EXPECT_FALSE(p);
     EXPECT_EQ(failure.status, SolveStatus::kFailed);
-    ASSERT_EQ(failure.messages.size(), 1u) << Join(failure.messages);
+    ASSERT_EQ(failure.messages.size(), 1u) << JoinLines(failure.messages);
     EXPECT_EQ(failure.messages[0], ec.message);
     ASSERT_TRUE(c->diags.has_errors());
     EXPECT_NE(c->diags.FormatAll().find(ec.message), std::string::npos);
@@ -570,11 +612,11 @@ TEST(PayoutTest, ReservedNodesNeedCodesAndElementsStartInactive) {
   {
     std::string deck = kChain;
     deck.replace(deck.find("4,,0,0,0,2,2,2"), 14, "4,,0,0,0,2,0,2");
-    auto c = Load(deck);
+    auto c = LoadDeck(deck, true);
     ASSERT_TRUE(c->built);
     Summary failure;
     EXPECT_FALSE(Make(*c, 0, &failure));
-    ASSERT_EQ(failure.messages.size(), 1u) << Join(failure.messages);
+    ASSERT_EQ(failure.messages.size(), 1u) << JoinLines(failure.messages);
     EXPECT_EQ(failure.messages[0],
               "DYN subanalysis, PAYO record 1, word 6 (NGROW): node 4 of reserved element 3 has "
               "no constraint code in Y: nodes reserved for payout need code 1, 2 or 3 in every "
@@ -583,11 +625,11 @@ TEST(PayoutTest, ReservedNodesNeedCodesAndElementsStartInactive) {
   {
     std::string deck = kChain;
     deck.replace(deck.find("5,,0,0,0,3,3,3"), 14, "5,,0,5,0,3,3,3");
-    auto c = Load(deck);
+    auto c = LoadDeck(deck, true);
     ASSERT_TRUE(c->built);
     Summary failure;
     EXPECT_FALSE(Make(*c, 0, &failure));
-    ASSERT_EQ(failure.messages.size(), 1u) << Join(failure.messages);
+    ASSERT_EQ(failure.messages.size(), 1u) << JoinLines(failure.messages);
     EXPECT_EQ(failure.messages[0],
               "DYN subanalysis, PAYO record 1, word 6 (NGROW): element 4 (JPELT 1 + 3 x NELPOI "
               "1, reserved for growth) is active: elements reserved for payout start inactive, "
@@ -597,11 +639,11 @@ TEST(PayoutTest, ReservedNodesNeedCodesAndElementsStartInactive) {
     // A free payout node without MOVE (note 4).
     std::string deck = kChain;
     deck.replace(deck.find("2,,0,0,0,2,2,2"), 14, "2,,0,0,0,2,0,2");
-    auto c = Load(deck);
+    auto c = LoadDeck(deck, true);
     ASSERT_TRUE(c->built);
     Summary failure;
     EXPECT_FALSE(Make(*c, 0, &failure));
-    ASSERT_EQ(failure.messages.size(), 1u) << Join(failure.messages);
+    ASSERT_EQ(failure.messages.size(), 1u) << JoinLines(failure.messages);
     EXPECT_EQ(failure.messages[0],
               "DYN subanalysis, PAYO record 1, word 2 (JOP): node 2 is free in Y and not moved "
               "by a MOVE record: payout can occur only at fixed or moved nodes (7.1.11 note 4)");
@@ -621,15 +663,15 @@ const char* const kTwoLines =
     "END\n";
 
 TEST(PayoutTest, SeveralEndsAtOnce) {
-  auto c = Load(kTwoLines);
+  auto c = LoadDeck(kTwoLines, true);
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<Payout> p = Make(*c, 0, &failure);
-  ASSERT_TRUE(p) << Join(failure.messages);
+  ASSERT_TRUE(p) << JoinLines(failure.messages);
   ASSERT_EQ(p->end_count(), 2);
   EXPECT_EQ(p->end_label(1), "DYN subanalysis, PAYO record 2");
-  model::Model& m = c->model();
-  model::State& s = c->state();
+  model::Model& m = c->built->model;
+  model::State& s = c->built->state;
   PayoutReport report;
   std::string why;
   ASSERT_TRUE(p->Advance(0.0, 4.0, &m, &s, &report, &why)) << why;
@@ -644,7 +686,7 @@ TEST(PayoutTest, SeveralEndsAtOnce) {
   EXPECT_EQ(p->status(1).payout_node.number, 5);
   EXPECT_DOUBLE_EQ(p->status(1).paid_out, -20.0);
 
-  auto fresh = Load(kTwoLines);
+  auto fresh = LoadDeck(kTwoLines, true);
   ASSERT_TRUE(fresh->built);
   Summary failure2;
   EXPECT_FALSE(Make(*fresh, 1, &failure2));
@@ -652,7 +694,7 @@ TEST(PayoutTest, SeveralEndsAtOnce) {
   EXPECT_EQ(failure2.messages[0],
             "DYN subanalysis, PAYO record 2, word 2 (JOP): node 3 belongs to PAYO record 1 as "
             "well")
-      << Join(failure2.messages);
+      << JoinLines(failure2.messages);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -669,14 +711,14 @@ const char* const kLive =
     "END\n";
 
 TEST(PayoutTest, LiveGrowthAppendsNodesAndElements) {
-  auto c = Load(kLive);
+  auto c = LoadDeck(kLive, true);
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<Payout> p = Make(*c, 0, &failure);
-  ASSERT_TRUE(p) << Join(failure.messages);
+  ASSERT_TRUE(p) << JoinLines(failure.messages);
   EXPECT_EQ(p->end_count(), 0);
-  model::Model& m = c->model();
-  model::State& s = c->state();
+  model::Model& m = c->built->model;
+  model::State& s = c->built->state;
   LivePayoutEnd spec;
   spec.node = NodeId{2};
   spec.element = ElementId{1};
@@ -787,7 +829,7 @@ TEST(PayoutTest, LiveGrowthAppendsNodesAndElements) {
 }
 
 TEST(PayoutTest, LiveEndChecks) {
-  auto c = Load(kLive);
+  auto c = LoadDeck(kLive, true);
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<Payout> p = Make(*c, 0, &failure);
@@ -819,8 +861,8 @@ TEST(PayoutTest, LiveEndChecks) {
   EXPECT_FALSE(p->SetStops(0, 90.0, 80.0));
   ASSERT_TRUE(p->SetRate(0, -4.0));
   PayoutReport report;
-  model::Model& m = c->model();
-  model::State& s = c->state();
+  model::Model& m = c->built->model;
+  model::State& s = c->built->state;
   ASSERT_TRUE(p->Advance(0.0, 2.0, &m, &s, &report, &why));
   EXPECT_TRUE(report.events.empty());
   EXPECT_DOUBLE_EQ(s.unstretched_lengths[0], 92.0);
@@ -836,9 +878,9 @@ TEST(PayoutTest, LiveEndChecks) {
 }
 
 TEST(PayoutTest, SplitAndMergeAreExactInverses) {
-  auto c = Load(kChain);
+  auto c = LoadDeck(kChain, true);
   ASSERT_TRUE(c->built);
-  model::Model& m = c->model();
+  model::Model& m = c->built->model;
   model::State s = c->state();
   s.positions.segment<3>(3) = Eigen::Vector3d(3.0, 4.0, -2.0);  // node 2 off the vertical
   s.positions.segment<3>(6) = s.positions.segment<3>(3);        // node 3 with it
@@ -921,11 +963,11 @@ const char* const kHeavePayout =
     "END\n";
 
 TEST(PayoutDynamicsTest, TensionIsSmoothAcrossTheMitoses) {
-  auto c = Load(kHeavePayout);
+  auto c = LoadDeck(kHeavePayout, true);
   ASSERT_TRUE(c->built);
   StaticContext sctx;
   StaticResult dead = SolveStatic(c->model(), c->sao(0), sctx, c->state());
-  ASSERT_FALSE(dead.summary.failed()) << Join(dead.summary.messages);
+  ASSERT_FALSE(dead.summary.failed()) << JoinLines(dead.summary.messages);
   model::State state = dead.state;
   DynamicOptions options =
       DynamicOptions::FromSao(c->sao(1)).WithMethod(DynamicMethod::kNewmarkIterated);
@@ -935,7 +977,7 @@ TEST(PayoutDynamicsTest, TensionIsSmoothAcrossTheMitoses) {
   Summary failure;
   std::optional<Stepper> stepper =
       Stepper::Create(c->model(), &c->sao(1), options, dctx, &state, &failure);
-  ASSERT_TRUE(stepper) << Join(failure.messages);
+  ASSERT_TRUE(stepper) << JoinLines(failure.messages);
   const double dt = 0.01;
   std::vector<double> bottom;  // element 1
   std::vector<double> winch;   // the payout element
@@ -944,7 +986,7 @@ TEST(PayoutDynamicsTest, TensionIsSmoothAcrossTheMitoses) {
   const StepInputs inputs;
   for (int k = 1; k <= 6000; ++k) {
     const StepReport r = stepper->AdvanceTo(k * dt, inputs, &state);
-    ASSERT_FALSE(r.failed()) << Join(r.messages);
+    ASSERT_FALSE(r.failed()) << JoinLines(r.messages);
     // A mitosis activates the next reserved element (and its message is in the report).
     if (state.active[static_cast<std::size_t>(payout_element)]) {
       event_steps.push_back(static_cast<int>(bottom.size()));
@@ -1002,11 +1044,11 @@ namespace {
 // exact for this piecewise-linear rate on steps that land on 5 and 7 s), with DIM and with the
 // iterated Newmark, a mitosis (T = 26 s) included.
 TEST(PayoutDynamicsTest, PaidOutLengthIsRateTimesTime) {
-  auto c = Load(kHeavePayout);
+  auto c = LoadDeck(kHeavePayout, true);
   ASSERT_TRUE(c->built);
   StaticContext sctx;
   StaticResult dead = SolveStatic(c->model(), c->sao(0), sctx, c->state());
-  ASSERT_FALSE(dead.summary.failed()) << Join(dead.summary.messages);
+  ASSERT_FALSE(dead.summary.failed()) << JoinLines(dead.summary.messages);
   auto active_length = [](const model::State& s) {
     double l = 0.0;
     for (int e = 0; e < s.unstretched_lengths.size(); ++e) {
@@ -1025,10 +1067,10 @@ TEST(PayoutDynamicsTest, PaidOutLengthIsRateTimesTime) {
     Summary failure;
     std::optional<Stepper> stepper =
         Stepper::Create(c->model(), &c->sao(1), options, dctx, &state, &failure);
-    ASSERT_TRUE(stepper) << Join(failure.messages);
+    ASSERT_TRUE(stepper) << JoinLines(failure.messages);
     for (double t : {4.0, 6.5, 20.0, 30.0}) {
       const StepReport r = stepper->AdvanceTo(t, StepInputs{}, &state);
-      ASSERT_FALSE(r.failed()) << Join(r.messages);
+      ASSERT_FALSE(r.failed()) << JoinLines(r.messages);
       const double expected = t <= 5.0   ? 0.0
                               : t <= 7.0 ? 0.5 * 0.5 * (t - 5.0) * (t - 5.0) / 2.0
                                          : 0.5 * (t - 6.0);

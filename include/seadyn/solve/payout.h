@@ -212,6 +212,8 @@ struct PayoutEndStatus {
 
 /// The payout ends of one DYN or TSSS subanalysis.
 class Payout {
+  struct End;  // one end's state (payout.cc)
+
  public:
   /// The ends of `sao`'s PAYO records (none: an empty Payout, which Advance leaves alone),
   /// checked against `model` and `start`: JOP (word 2) a defined node, fixed (code 1-3) or
@@ -262,8 +264,34 @@ class Payout {
   /// Advance after accepting it). An explicit l0 (the step solved with l0(t0)) lags the payout
   /// by rate·Δt, a tension error of EA·rate·Δt/l0 that jumps when a mitosis makes the payout
   /// element short. False with `*why` when a user TFUN fails (`*l0` is then the current one).
+  /// `line_change` (optional): the change of the end's line length that Advance will make
+  /// before the minimum element length is applied (the rate integral with the line length
+  /// stops: + payout, − reel-in; a reel-in that Advance merges can exceed the payout element's
+  /// own length, which `*l0` cannot show), 0 on failure.
   bool PreviewLength(int end, double t0, double t1, const model::State& state, double* l0,
-                     std::string* why = nullptr);
+                     std::string* why = nullptr, double* line_change = nullptr);
+
+  /// The ends' own state (payout and reel-in counters, chains, reserves, saved codes, paid-out
+  /// lengths), for an integrator that performs the events of a step before it knows whether
+  /// the step is accepted (TSSS): Restore(Save()) undoes the Advance calls made in between.
+  /// The model and the State are the caller's to restore. Save allocates.
+  class Snapshot {
+   public:
+    Snapshot();
+    Snapshot(const Snapshot&);
+    Snapshot(Snapshot&&) noexcept;
+    Snapshot& operator=(const Snapshot&);
+    Snapshot& operator=(Snapshot&&) noexcept;
+    ~Snapshot();
+
+   private:
+    friend class Payout;
+    std::vector<End> ends_;
+  };
+  Snapshot Save() const;
+  /// Back to `snapshot` (taken from this Payout, with the same ends: AddLiveEnd in between
+  /// is not undone and makes Restore do nothing, returning false).
+  bool Restore(const Snapshot& snapshot);
 
   /// Advances every end from time t0 to t1 (t1 ≥ t0): changes the payout elements'
   /// unstretched lengths in `state` and performs the events due at t1 on `model` and `state`
@@ -275,7 +303,6 @@ class Payout {
                std::string* why = nullptr);
 
  private:
-  struct End;
   Payout();
   bool Mitosis(int end, double t, model::Model* model, model::State* state, PayoutReport* report,
                std::string* why);

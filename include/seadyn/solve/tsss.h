@@ -27,13 +27,26 @@
 ///    Δt AT T = t ..."), at most KONVRT times in a row; then "DIVERGENCE ON STEP s AT T = t"
 ///    and status failed with the last converged state. The singular-tangent damping ladder
 ///    (DMU 0.001, then 0.1) as MNR's.
-///  - Payout (PAYO): each step's equilibrium is solved with the payout elements' unstretched
-///    lengths at the step's end (Payout::PreviewLength); once it converged, solve/payout.h's
-///    Payout advances the lengths and performs the events due (a mitosis places the new node
-///    on the converged chord, at the line's strain) and a mitosis or reel-in rebuilds the
-///    StaticProblem on the changed model (result.grown_model). A failed step is undone and
-///    halved as any other. MOVE components keep their start-of-SAO values across a rebuild; a
-///    MOVE of the payout node passes to the new payout node.
+///  - Payout (PAYO): each step's equilibrium is solved with the topology and the payout
+///    elements' unstretched lengths at the step's end, from a predicted start (tsss.cc,
+///    PredictPayout): (1) the part of the line that hangs from each payout element (the nodes
+///    below its inner node, none of them fixed, moved, held by a limit, a body pair or a
+///    slave) is moved rigidly away from the payout point along the payout element by the
+///    length paid out times the payout element's stretch l/l0 (towards it for reel-in), so
+///    the payout element keeps its strain and every other element its length; (2) then
+///    solve/payout.h's Payout advances the lengths and performs the events due on that
+///    configuration (a mitosis places the new node on the carried, taut payout element's chord
+///    at the line's strain; a reel-in merge puts the inner node at the payout point); (3) a
+///    reel-in that merged past the payout element's own length is carried on by the rest;
+///    (4) the nodes that changed place take, for the drag velocities, the position of the
+///    same material at the step's start. A topology change rebuilds the StaticProblem on a
+///    copy of the model; a step that fails is undone (Payout::Snapshot, the previous problem)
+///    and halved as any other. Without (1) a step paying out more than the payout element's
+///    stretch starts from a slack payout element with everything below it unsupported
+///    (EQUATION DECOMPOSITION FAILED). A line supported elsewhere (anchored) is not moved.
+///    Every output frame is the equilibrium of the topology it shows. MOVE components keep
+///    their start-of-SAO values across a rebuild; a MOVE of the payout node passes to the new
+///    payout node.
 ///  - Output (OUTP): a frame at the start, every DTOUT of time (DTOUT > 0; else every NIPR
 ///    steps, NIPR > 0), and at the end; Frame::load_factor and state.time are t. Restart points
 ///    (SAVE DTRSRT > 0) every DTRSRT; the final state is always one when SAVE is given. A
