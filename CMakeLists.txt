@@ -135,6 +135,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/solve/orcaflex_static_test.cc
   test/solve/dynamics_pendulum_test.cc
   test/solve/dynamics_string_test.cc
+  test/solve/dynamics_damping_test.cc
   test/solve/dynamics_run_test.cc
   test/solve/dynamics_alloc_test.cc
   test/solve/dynamics_orcaflex_test.cc

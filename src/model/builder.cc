@@ -359,6 +359,16 @@ void Builder::Materials() {
     }
     previous = &r;
     const physics::MaterialDamping damping{r.damping_ca, r.damping_ea};
+    {
+      // MATE words 11/12 (CA1, EA1): zero or positive (6.13 note 4).
+      std::string damping_why;
+      int damping_word = 11;
+      if (!physics::CheckMaterialDamping(damping, &damping_why, &damping_word)) {
+        diags_->Error(deck::WordPos(r.raw, damping_word),
+                      deck::RecordLabel("MATE", r.ordinal) + ", " + damping_why);
+        failed_ = true;
+      }
+    }
     std::optional<physics::MaterialLaw> law;
     std::string why;
     int why_word = 8;

@@ -32,6 +32,24 @@ std::nullopt_t Fail(int word, const std::string& name, const std::string& what, 
 
 }  // namespace
 
+bool CheckMaterialDamping(const MaterialDamping& damping, std::string* why, int* why_word) {
+  // `!(x >= 0)` also rejects NaN.
+  if (!(damping.ca1 >= 0.0) || !std::isfinite(damping.ca1)) {
+    Fail(11, "CA1",
+         "the dashpot coefficient must be zero or positive (F T), found " +
+             FormatNumber(damping.ca1),
+         why, why_word);
+    return false;
+  }
+  if (!(damping.ea1 >= 0.0) || !std::isfinite(damping.ea1)) {
+    Fail(12, "EA1",
+         "the Reid-NOAA stiffness must be zero or positive (F), found " + FormatNumber(damping.ea1),
+         why, why_word);
+    return false;
+  }
+  return true;
+}
+
 std::optional<MaterialLaw> MaterialLaw::Create(int ie, const std::vector<double>& tt,
                                                const std::vector<double>& str,
                                                MaterialDamping damping, std::string* why,

@@ -803,6 +803,21 @@ TEST(BuilderTables, MaterialLawErrorsAndGoodTables) {
   EXPECT_EQ(b.errors()[0].find("MATE record 1, word"), 0u);
 }
 
+TEST(BuilderTables, NegativeMaterialDampingIsAnError) {
+  // MATE words 11 (CA1) and 12 (EA1), 6.13 note 4: zero or positive, else the record's word.
+  const Built ca = Build(OneElement("1,,,,,,,0,1000,1,-5", "1,1,2,,1"));
+  EXPECT_FALSE(ca.ok());
+  EXPECT_EQ(ca.errors(),
+            (Errors{"MATE record 1, word 11 (CA1): the dashpot coefficient must be zero or "
+                    "positive (F T), found -5"}));
+  const Built ea = Build(OneElement("1,,,,,,,0,1000,1,10,-2e5", "1,1,2,,1"));
+  EXPECT_FALSE(ea.ok());
+  EXPECT_EQ(ea.errors(),
+            (Errors{"MATE record 1, word 12 (EA1): the Reid-NOAA stiffness must be zero or "
+                    "positive (F), found -200000"}));
+  EXPECT_TRUE(Build(OneElement("1,,,,,,,0,1000,1,10,2e5", "1,1,2,,1")).ok());
+}
+
 TEST(BuilderTables, LibrariesInventoryAndStrum) {
   const Built b = Build(
       "PROB;4,3,-2\nFLUI\n0,1\n,2\nMATE;1,,,,,,,,1000,1\nINVE;2,3,4,1\n"

@@ -51,6 +51,15 @@ struct MaterialDamping {
   double ea1 = 0.0;  ///< TTK, additional stiffness EA1 (F)
 };
 
+/// Checks the damping words of a MATE record: CA1 (word 11) and EA1 (word 12) finite and not
+/// negative (0 = none; CA1 > 0 with EA1 = 0 is Kelvin, with EA1 > 0 Reid-NOAA; EA1 without
+/// CA1 damps nothing). False with `*why` naming the word, ready to follow the record label,
+/// e.g. "word 11 (CA1): the dashpot coefficient must not be negative, found -5", and
+/// `*why_word` (when non-null) that word number. The laws' factories do not call it (a
+/// stand-in law is built with the record's damping after an error), the builder does.
+bool CheckMaterialDamping(const MaterialDamping& damping, std::string* why,
+                          int* why_word = nullptr);
+
 /// A tension–strain law: power law or piecewise-linear table. A small value type (no heap);
 /// Tension, Stiffness and StrainAt never allocate.
 class MaterialLaw {
