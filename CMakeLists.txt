@@ -22,7 +22,7 @@ find_package(muparser REQUIRED)  # user-model expressions (DRAG, TFNU, CURU)
 if(NOT SEADYN_CORE_ONLY)
   # The node (issue 5): every ROS dependency below is a Debian package (scripts/setup).
   set(SEADYN_CATKIN_COMPONENTS roscpp tf2 tf2_ros std_msgs std_srvs geometry_msgs sensor_msgs
-      nav_msgs visualization_msgs diagnostic_updater nodelet)
+      nav_msgs visualization_msgs diagnostic_updater nodelet rosgraph_msgs)
   find_package(catkin REQUIRED COMPONENTS ${SEADYN_CATKIN_COMPONENTS} message_generation)
   find_package(urdfdom REQUIRED)
   add_message_files(FILES CableState.msg)
@@ -140,6 +140,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/solve/dynamics_alloc_test.cc
   test/solve/dynamics_orcaflex_test.cc
   test/solve/dynamics_steady_test.cc
+  test/solve/dynamics_live_test.cc
   test/solve/examples_dynamic_test.cc
   test/decks/decks_test.cc
   test/run/restart_file_test.cc
@@ -242,6 +243,7 @@ if(NOT SEADYN_CORE_ONLY)
     add_rostest(test/ros/dynamics.test DEPENDENCIES seadyn_node)
     add_rostest(test/ros/latency.test DEPENDENCIES seadyn_node)
     add_rostest(test/ros/sim_time.test DEPENDENCIES seadyn_node)
+    add_rostest(test/ros/failure.test DEPENDENCIES seadyn_node)
   endif()
 
   install(TARGETS seadyn_ros seadyn_node seadyn_nodelet

@@ -23,6 +23,7 @@
   <depend>visualization_msgs</depend>
   <depend>diagnostic_updater</depend>
   <depend>nodelet</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>eigen</depend>
   <depend>urdfdom</depend>
   <depend>muparser</depend>

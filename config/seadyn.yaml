@@ -26,7 +26,10 @@ tf_node_every: 0         # also publish every n-th node as a tf frame (0: none)
 
 # --- stepping and output
 publish_rate: 50.0       # Hz: output rate; the solver sub-steps on its own
-realtime: true           # false: step as fast as possible (stamps run ahead of the clock)
+realtime: true           # false: step as fast as possible (stamps run ahead of the clock).
+                         # With use_sim_time: stepped by every /clock message, one state per
+                         # period on the grid from the first message (deterministic: the same
+                         # /clock sequence and inputs give the same states bit for bit)
 start_paused: false      # start paused (publishing the start-up state); see ~pause
 
 # --- inputs
@@ -52,6 +55,8 @@ current_profile: []      # depth (m below the surface), factor pairs for the uni
 tension_min: 0.0         # N: LINE_STRIP colour range (blue -> green -> red)
 tension_max: 5000.0      # N
 line_width: 0.05         # m
+body_scale: 1.0          # multiplies the bodies' diameters (BODY records) for their spheres
+min_body_diameter: 0.2   # m: a smaller body is drawn this big
 
 # --- services on demand (their own callback queue: stepping never waits for them)
 # run_static (seadyn/RunStatic), load_deck (seadyn/LoadDeck), reset (std_srvs/Trigger),

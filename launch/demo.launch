@@ -9,12 +9,16 @@
   <arg name="publish_rate" default="50"/>
   <arg name="solver" default="Newmark"/>
   <arg name="rviz" default="false"/>
+  <!-- Every n-th node also as a tf frame (0: only the attachment and the free end). -->
+  <arg name="tf_node_every" default="0"/>
   <arg name="use_sim_time" default="false"/>
   <!-- The deck's units and the marker scale (defaults: the inch-pound towed-body deck), the
        driver's tow speed (m/s) and payout (m/s for payout_duration s). -->
   <arg name="length_unit" default="0.0254"/>
   <arg name="force_unit" default="4.448222"/>
-  <arg name="tension_max" default="4000"/>
+  <!-- The colour range (N): the steady tow's tensions are 2,480-2,930 N (bottom to top). -->
+  <arg name="tension_min" default="2300"/>
+  <arg name="tension_max" default="3100"/>
   <arg name="line_width" default="0.3"/>
   <arg name="speed" default="5.40512"/>
   <arg name="payout_rate" default="1.0"/>
@@ -25,12 +29,17 @@
     <param name="deck" value="$(arg deck)"/>
     <param name="length_unit" value="$(arg length_unit)"/>
     <param name="force_unit" value="$(arg force_unit)"/>
+    <param name="tension_min" value="$(arg tension_min)"/>
     <param name="tension_max" value="$(arg tension_max)"/>
     <param name="line_width" value="$(arg line_width)"/>
+    <param name="min_body_diameter" value="2.0"/>  <!-- the 0.3 m towed body, visible at 100 m -->
     <param name="realtime" value="$(arg realtime)"/>
     <param name="publish_rate" value="$(arg publish_rate)"/>
     <param name="solver" value="$(arg solver)"/>
-    <param name="tf_node_every" value="5"/>
+    <param name="tf_node_every" value="$(arg tf_node_every)"/>
+    <!-- Paused until the demo driver's first Odometry (the driver resumes it): the deck's INIT
+         starts every node at the tow speed, so the tow point must move from the first step. -->
+    <param name="start_paused" value="true"/>
     <rosparam subst_value="true">
       attachments: [{node: $(arg attachment_node), source: odometry, topic: /demo_driver/odom, frame: tow_vehicle}]
     </rosparam>

@@ -6,7 +6,11 @@ starting from the attachment node's published position, and std_msgs/Float64 on 
 Parameters: ~node (deck node of the attachment, 11), ~speed (m/s, 5.40512 = table 8-4's
 212.8 in/s), ~turn_start (s, 10), ~turn_duration (s, 5), ~turn_angle (deg, 30),
 ~payout_rate (m/s, 1), ~payout_start (s, 5), ~payout_duration (s, 10), ~rate (Hz, 50),
-~state (the node's CableState topic).
+~state (the node's CableState topic), ~pause (the node's pause service).
+
+When the node starts paused (demo.launch sets ~start_paused), the driver resumes it right after
+its first Odometry message, so the tow starts with the cable (the deck's INIT gives every node
+the tow velocity; a tow point held still meanwhile would let the cable overrun it).
 """
 import math
 
@@ -14,6 +18,7 @@ import rospy
 from nav_msgs.msg import Odometry
 from seadyn.msg import CableState
 from std_msgs.msg import Float64
+from std_srvs.srv import SetBool
 
 
 def main():
@@ -28,6 +33,7 @@ def main():
     payout_duration = rospy.get_param('~payout_duration', 10.0)
     rate = rospy.get_param('~rate', 50.0)
     state_topic = rospy.get_param('~state', '/seadyn_node/state')
+    pause_service = rospy.get_param('~pause', '/seadyn_node/pause')
     odom_pub = rospy.Publisher('~odom', Odometry, queue_size=10)
     payout_pub = rospy.Publisher('~payout', Float64, queue_size=10)
 
@@ -36,6 +42,11 @@ def main():
     x, y, z = s.positions[i].x, s.positions[i].y, s.positions[i].z
     rospy.loginfo('demo driver: towing node %d from (%.2f, %.2f, %.2f) at %.2f m/s', node, x, y, z,
                   speed)
+    # The node must hear the first Odometry (it is held where it is until then).
+    deadline = rospy.Time.now() + rospy.Duration(10.0)
+    while odom_pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
+        rospy.sleep(0.02)
+    paused = s.status == CableState.STATUS_HELD
     start = rospy.Time.now()
     last = start
     r = rospy.Rate(rate)
@@ -61,6 +72,14 @@ def main():
         m.twist.twist.angular.z = (-turn_angle * (6 * u - 6 * u * u) / turn_duration
                                    if 0.0 < u < 1.0 else 0.0)
         odom_pub.publish(m)
+        if paused:
+            try:
+                rospy.wait_for_service(pause_service, 10.0)
+                rospy.ServiceProxy(pause_service, SetBool)(False)
+                rospy.loginfo('demo driver: resumed the node')
+            except (rospy.ROSException, rospy.ServiceException) as e:
+                rospy.logwarn('demo driver: could not resume the node: %s', e)
+            paused = False
         paying = payout_start <= t < payout_start + payout_duration
         payout_pub.publish(Float64(payout_rate if paying else 0.0))
         r.sleep()

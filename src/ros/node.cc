@@ -7,6 +7,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/Header.h>
 #include <std_msgs/String.h>
@@ -18,6 +19,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -109,6 +112,12 @@ struct SeadynNode::Impl {
   ::ros::Time t0;
   double sim_base = 0.0;
   ::ros::Time last_now;
+  // use_sim_time with ~realtime: stepped by each /clock message, on the grid
+  // sim_base + k·period (k = grid_k; period = period_ns, exactly in nanoseconds).
+  bool clock_driven = false;
+  ::ros::Subscriber clock_sub;
+  std::int64_t period_ns = 0;
+  std::int64_t grid_k = 0;
 
   std::vector<Attachment> attachments;
   InputGate payout_gate, current_gate;
@@ -135,7 +144,14 @@ struct SeadynNode::Impl {
   // Statistics for the diagnostics.
   double step_wall = 0.0, rtf = 0.0, max_tension_ratio = 0.0, max_tension = 0.0;
   int overruns = 0, steps = 0, iterations = 0, slack = 0, failures = 0;
+  /// Ticks that found the model more than 5 periods behind the clock (the process was not
+  /// scheduled, or a step took that long) and skipped ahead: simulation time lost.
+  int skips = 0;
+  double skipped = 0.0;  ///< s of simulation time skipped
   double residual = 0.0;
+  // Step wall times since the last diagnostics report (mean and largest there).
+  double wall_sum = 0.0, wall_max = 0.0;
+  int wall_count = 0;
   std::string solver_message;
   uint8_t status = seadyn::CableState::STATUS_OK;
   std::chrono::steady_clock::time_point rtf_wall0;
@@ -224,7 +240,15 @@ struct SeadynNode::Impl {
     updater->add("inputs", this, &Impl::InputDiagnostics);
 
     const double period = 1.0 / opt.publish_rate;
-    if (opt.realtime) {
+    period_ns = std::max<std::int64_t>(1, std::llround(1e9 / opt.publish_rate));
+    clock_driven = opt.realtime && ::ros::Time::isSimTime();
+    if (clock_driven) {
+      // Simulation time: every /clock message in order (a timer's events coalesce under load,
+      // and which ones do depends on the scheduler: stepping would not be reproducible).
+      clock_sub = nh.subscribe<rosgraph_msgs::Clock>(
+          "/clock", 1000, [this](const rosgraph_msgs::Clock::ConstPtr& m) { OnClock(m->clock); },
+          ::ros::VoidConstPtr(), ::ros::TransportHints().tcpNoDelay());
+    } else if (opt.realtime) {
       timer = nh.createTimer(::ros::Duration(period), [this](const ::ros::TimerEvent&) { Tick(); });
     } else {
       wall_timer = nh.createWallTimer(::ros::WallDuration(1e-4),
@@ -502,8 +526,11 @@ struct SeadynNode::Impl {
   }
 
   ::ros::Time StampOf(double sim_time) const {
-    const double s = t0.toSec() + (sim_time - sim_base);
-    return s > 0.0 ? ::ros::Time(s) : ::ros::Time(0, 1);
+    // t0 + a Duration (not a sum of seconds: a double of 1.8e9 s resolves only 0.2 µs).
+    const double d = sim_time - sim_base;
+    if (!std::isfinite(d) || d <= -t0.toSec() || d > 4.0e9) return ::ros::Time(0, 1);
+    const ::ros::Time s = t0 + ::ros::Duration(d);
+    return s.isZero() ? ::ros::Time(0, 1) : s;
   }
 
   void Tick() {
@@ -514,12 +541,127 @@ struct SeadynNode::Impl {
     updater->update();
   }
 
+  /// One /clock message (use_sim_time with ~realtime; every message, in order).
+  void OnClock(const ::ros::Time& now) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (live) StepToClock(now);
+    }
+    updater->update();
+  }
+
+  /// Simulation time, deterministic: the first /clock message (after start-up, a reset, a new
+  /// deck or a resume) is t0 and publishes the state there; then every grid time
+  /// sim_base + k·period the clock passes is one AdvanceTo to exactly that time (the same
+  /// doubles in every replay) and one published state, however the messages arrive. The inputs
+  /// are the latest accepted samples, their staleness judged at the message's clock time. So the
+  /// same /clock sequence with the same inputs gives the same states bit for bit.
+  void StepToClock(const ::ros::Time& now) {
+    if (now.isZero()) return;
+    if (clock_started && now < last_now) {
+      // Time went backwards (a simulator restarted): back to the start-up state.
+      ROS_WARN("seadyn_node: time went backwards (%.3f -> %.3f): model reset", last_now.toSec(),
+               now.toSec());
+      live->Reset();
+      ++generation;
+      AdoptFrames();  // the clock restarts here
+    }
+    const double period = 1e-9 * static_cast<double>(period_ns);
+    if (!clock_started) {
+      StartClock(now);
+      grid_k = 0;
+      if (paused) {
+        status = seadyn::CableState::STATUS_HELD;
+      } else if (status == seadyn::CableState::STATUS_HELD) {
+        status = seadyn::CableState::STATUS_OK;
+      }
+      last_published_time = live->time();
+      Publish();
+      return;
+    }
+    last_now = now;
+    // A clock within 1 µs short of a grid time has reached it (rospy's Time.from_sec truncates
+    // to the nanosecond below: 10.02 s arrives as 10.019999999 s).
+    constexpr std::int64_t kClockSlackNs = 1000;
+    const std::int64_t k_now = ((now - t0).toNSec() + kClockSlackNs) / period_ns;
+    if (k_now <= grid_k) return;
+    if (paused) {
+      grid_k = k_now;
+      status = seadyn::CableState::STATUS_HELD;
+      Publish();
+      return;
+    }
+    while (grid_k < k_now) {
+      const double t = sim_base + static_cast<double>(grid_k + 1) * period;
+      const auto w0 = std::chrono::steady_clock::now();
+      const solve::StepReport report = live->AdvanceTo(t, MakeInputs(t, now.toSec()));
+      ++grid_k;
+      Record(report, std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count(),
+             period);
+      if (report.failed()) {
+        // Held: the clock is re-based at this message's last grid time, so the held state is
+        // stamped there and the next grid time retries one period from it with the inputs of
+        // then (not an ever longer catch-up). The simulation time lags the clock from now on.
+        ::ros::Duration advance;
+        advance.fromNSec(k_now * period_ns);
+        t0 += advance;
+        sim_base = live->time();
+        grid_k = 0;
+        last_published_time = live->time();
+        Publish();
+        break;
+      }
+      last_published_time = live->time();
+      Publish();
+    }
+  }
+
+  /// The statistics and status of one stepping call that took `wall` s of wall time.
+  void Record(const solve::StepReport& report, double wall, double period) {
+    step_wall = wall;
+    wall_sum += wall;
+    wall_max = std::max(wall_max, wall);
+    ++wall_count;
+    ++steps;
+    if (opt.realtime && step_wall > period) ++overruns;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - rtf_wall0).count();
+    if (elapsed > 0.0) rtf = (live->time() - rtf_sim0) / elapsed;
+    iterations = report.iterations;
+    residual = std::isfinite(report.residual) ? report.residual : 0.0;
+    if (report.topology_changed) {
+      topology_pending = true;
+      std::vector<int> fixed = live->moved_nodes();
+      for (const AttachmentSpec& a : opt.attachments) fixed.push_back(a.node);
+      free_end = FreeEndNode(live->model(), fixed);
+    }
+    if (report.failed()) {
+      // The manual's own message (section 10.3), e.g. DYNAMIC SOLUTION DOES NOT CONVERGE AT
+      // TIME t WITH A TIME INCREMENT OF dt LAST TWO NORMS n1 n2; LiveModel kept the last good
+      // state (never a non-finite one), which is what is published.
+      ++failures;
+      status = seadyn::CableState::STATUS_FAILED;
+      solver_message = report.messages.empty() ? "the step failed" : report.messages.back();
+      ROS_WARN_THROTTLE(2.0, "seadyn_node: %s (the last good state, t = %.6g s, is kept)",
+                        solver_message.c_str(), live->time());
+    } else {
+      status = seadyn::CableState::STATUS_OK;
+      if (!report.messages.empty()) solver_message = report.messages.back();
+    }
+  }
+
+  /// Wall clock: the largest lag (s) caught up; beyond it the clock skips ahead.
+  static constexpr double kMaxLag = 1.0;
+  /// Wall clock: the most publish periods one tick steps while catching up.
+  static constexpr double kCatchUpPeriods = 5.0;
+
+  /// Wall clock (a ros::Timer at ~publish_rate) or unthrottled (~realtime false).
   void StepAndPublish() {
     const ::ros::Time now = ::ros::Time::now();
     if (now.isZero()) return;  // use_sim_time without /clock yet
     if (!clock_started) StartClock(now);
     if (now < last_now) {
-      // Time went backwards (a simulator restarted): back to the start-up state.
+      // Time went backwards: back to the start-up state.
       ROS_WARN("seadyn_node: time went backwards (%.3f -> %.3f): model reset", last_now.toSec(),
                now.toSec());
       live->Reset();
@@ -530,62 +672,37 @@ struct SeadynNode::Impl {
     last_now = now;
     const double period = 1.0 / opt.publish_rate;
     double target = opt.realtime ? sim_base + (now - t0).toSec() : live->time() + period;
-    if (opt.realtime && !::ros::Time::isSimTime() && target - live->time() > 5.0 * period) {
-      // Far behind (a stall): skip ahead rather than try to catch up. Not in simulation time:
-      // there the clock is the simulator's and the node steps exactly to it (deterministic).
-      ++overruns;
+    if (opt.realtime && target - live->time() > kMaxLag) {
+      // Far behind (a long stall, or a model slower than real time): skip ahead rather than
+      // try to catch up; the simulation time lost is counted.
+      ++skips;
       const double skip = target - live->time() - period;
+      skipped += skip;
       t0 += ::ros::Duration(skip);
       target = live->time() + period;
+    } else if (opt.realtime && target - live->time() > kCatchUpPeriods * period) {
+      // Behind after a short stall: catch up at most kCatchUpPeriods periods a tick (the states
+      // keep their own simulation time stamps meanwhile), so no simulation time is lost and the
+      // attachments' motion stays continuous.
+      target = live->time() + kCatchUpPeriods * period;
     }
-    solve::StepReport report;
     bool stepped = false;
     if (!paused && target > live->time() + 1e-9) {
       const auto w0 = std::chrono::steady_clock::now();
-      const double sim0 = live->time();
-      if (::ros::Time::isSimTime()) {
-        // Deterministic in simulation time: one AdvanceTo per publish period even when timer
-        // events coalesce (the same /clock sequence then gives the same states).
-        while (live->time() + 1.5 * period < target) {
-          // On the grid sim_base + k·period (no sliver step from rounding in the sums).
-          const double t =
-              sim_base + (std::round((live->time() - sim_base) / period) + 1.0) * period;
-          report = live->AdvanceTo(t, MakeInputs(t, now.toSec()));
-          if (report.failed() || report.topology_changed) break;
-        }
-      }
-      if (!report.failed()) report = live->AdvanceTo(target, MakeInputs(target, now.toSec()));
-      step_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+      const solve::StepReport report = live->AdvanceTo(target, MakeInputs(target, now.toSec()));
+      Record(report, std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count(),
+             period);
       stepped = true;
-      ++steps;
-      if (opt.realtime && step_wall > period) ++overruns;
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - rtf_wall0).count();
-      if (wall > 0.0) rtf = (live->time() - rtf_sim0) / wall;
-      (void)sim0;
-      iterations = report.iterations;
-      residual = std::isfinite(report.residual) ? report.residual : 0.0;
-      if (report.topology_changed || report.rebuilt) {
-        if (report.topology_changed) {
-          topology_pending = true;
-          std::vector<int> fixed = live->moved_nodes();
-          for (const AttachmentSpec& a : opt.attachments) fixed.push_back(a.node);
-          free_end = FreeEndNode(live->model(), fixed);
-        }
-      }
-      if (report.failed()) {
-        ++failures;
-        status = seadyn::CableState::STATUS_FAILED;
-        solver_message = report.messages.empty() ? "the step failed" : report.messages.back();
-        ROS_WARN_THROTTLE(2.0, "seadyn_node: %s", solver_message.c_str());
-      } else {
-        status = seadyn::CableState::STATUS_OK;
-        if (!report.messages.empty()) solver_message = report.messages.back();
+      if (report.failed() && opt.realtime) {
+        // Held: the clock is re-based so the held state is stamped now and the next tick retries
+        // one period from it (not an ever longer catch-up).
+        const double behind = (now - t0).toSec() - (live->time() - sim_base);
+        if (behind > 0.0) t0 += ::ros::Duration(behind);
       }
     }
     if (paused) status = seadyn::CableState::STATUS_HELD;
     // Running but nothing stepped (the clock did not advance, e.g. two timer events at one
-    // /clock time): no second message with the same state and stamp.
+    // time): no second message with the same state and stamp.
     if (!paused && !stepped && live->time() == last_published_time) return;
     last_published_time = live->time();
     Publish();
@@ -600,8 +717,10 @@ struct SeadynNode::Impl {
       solve::StepInputs::Motion mo;
       mo.node = a.spec.node;
       if (a.has && !a.gate.Stale(now)) {
-        // Extrapolate the sample to the target time (at most half a second).
-        const double lead = std::clamp(target_stamp - a.stamp, 0.0, 0.5);
+        // The sample extrapolated to the target's stamp (at most half a second either way:
+        // also back in time when the simulation lags the samples, so that the position handed
+        // to the stepper is consistent with the velocity).
+        const double lead = std::clamp(target_stamp - a.stamp, -0.5, 0.5);
         const PointKinematics k =
             PointOnBody(a.vehicle, a.v, a.w, a.spec.link_in_vehicle * a.spec.offset, a.a);
         a.held = k.position + lead * k.velocity;
@@ -739,7 +858,10 @@ struct SeadynNode::Impl {
       summary = "no model";
     } else if (status == seadyn::CableState::STATUS_FAILED) {
       level = diagnostic_msgs::DiagnosticStatus::ERROR;
-      summary = "solver failed: " + solver_message;
+      // Says why in the manual's terms and that the last good state is what is shown.
+      char kept[96];
+      std::snprintf(kept, sizeof(kept), "; the last good state (t = %.6g s) is kept", live->time());
+      summary = "solver failed: " + solver_message + kept;
     } else if (paused) {
       summary = "paused";
     } else if (opt.realtime && step_wall > budget) {
@@ -753,8 +875,16 @@ struct SeadynNode::Impl {
     d.add("simulation time (s)", live ? live->time() : 0.0);
     d.add("real-time factor", rtf);
     d.add("step wall time (s)", step_wall);
+    // Over the steps since the previous report (then reset).
+    d.add("step wall time mean (s)", wall_count > 0 ? wall_sum / wall_count : 0.0);
+    d.add("step wall time max (s)", wall_max);
+    d.add("steps since last report", wall_count);
+    wall_sum = wall_max = 0.0;
+    wall_count = 0;
     d.add("step budget (s)", budget);
-    d.add("overruns", overruns);
+    d.add("overruns", overruns);  // steps whose wall time exceeded the budget
+    d.add("skips", skips);
+    d.add("skipped time (s)", skipped);
     d.add("steps", steps);
     d.add("iterations", iterations);
     d.add("residual", residual);

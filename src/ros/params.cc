@@ -72,6 +72,15 @@ bool NodeOptions::IsValid(std::string* why) const {
     if (why) *why = "~tension_max must exceed ~tension_min";
     return false;
   }
+  if (!(markers.line_width > 0.0 && std::isfinite(markers.line_width))) {
+    if (why) *why = "~line_width must be a positive number of metres";
+    return false;
+  }
+  if (!(markers.body_scale > 0.0 && std::isfinite(markers.body_scale)) ||
+      !(markers.min_body_diameter >= 0.0 && std::isfinite(markers.min_body_diameter))) {
+    if (why) *why = "~body_scale must be > 0 and ~min_body_diameter >= 0 (m)";
+    return false;
+  }
   for (const AttachmentSpec& a : attachments) {
     if (a.node <= 0) {
       if (why) *why = "~attachments: every entry needs a deck node number (node: N > 0)";
@@ -138,6 +147,8 @@ bool LoadNodeOptions(::ros::NodeHandle& pnh, NodeOptions* o, std::string* why) {
   pnh.param("tension_min", o->markers.tension_min, 0.0);
   pnh.param("tension_max", o->markers.tension_max, 5000.0);
   pnh.param("line_width", o->markers.line_width, 0.05);
+  pnh.param("body_scale", o->markers.body_scale, 1.0);
+  pnh.param("min_body_diameter", o->markers.min_body_diameter, 0.2);
   if (pnh.hasParam("current_profile")) {
     if (!GetDoubles(pnh, "current_profile", &values)) {
       if (why) *why = "~current_profile must be a list of numbers (depth, factor pairs)";

@@ -564,7 +564,12 @@ bool Stepper::Impl::Forces(double t, double h, const VectorXd& xs, const VectorX
         visc[e] = visc_start[e] * decay + gain * (l - length_start[e]);
         td = visc[e];
         damp_stiff[e] = gain;
-      } else if (info.ea1 <= 0.0) {
+      } else if (info.ea1 > 0.0) {
+        // Reid-NOAA at an instant (h = 0: start accelerations, reactions, a rebuild): the
+        // branch carries the tension it has at that state.
+        visc[e] = visc_start[e];
+        td = visc[e];
+      } else {
         // Kelvin: dashpot in parallel, CA1·dε/dt.
         const double ldot = nvec.dot(vs.segment<3>(3 * info.b) - vs.segment<3>(3 * info.a));
         td = info.ca1 * ldot / l0;
@@ -574,6 +579,15 @@ bool Stepper::Impl::Forces(double t, double h, const VectorXd& xs, const VectorX
         td = 0.0;  // slack: no tension at all
         damp_coef[e] = 0.0;
         damp_stiff[e] = 0.0;
+      } else if (info.compression == physics::Compression::kTensionOnly) {
+        // A tension-only element does not push: the damping force takes the law's tension
+        // down to zero at most (a fast-contracting taut cable goes slack, not compressive).
+        const double t_law = problem->last_tensions()[static_cast<std::size_t>(e)];
+        if (t_law + td < 0.0) {
+          td = -t_law;
+          damp_coef[e] = 0.0;
+          damp_stiff[e] = 0.0;
+        }
       }
       damp_tension[e] = td;
       out->segment<3>(3 * info.a) += td * nvec;
@@ -1605,6 +1619,13 @@ std::vector<Reaction> Stepper::Reactions(const model::State& state) {
   std::vector<Reaction> out;
   VectorXd r = VectorXd::Zero(s.n);
   VectorXd xs = state.positions, vs = state.velocities;
+  // The Maxwell tensions of `state` (Forces at h = 0 takes them from visc_start; the next
+  // step resets visc_start from its own start state).
+  if (state.viscous_tensions.size() == s.ne) {
+    s.visc_start = state.viscous_tensions;
+  } else {
+    s.visc_start.setZero(s.ne);
+  }
   if (!s.Forces(state.time, 0.0, xs, vs, &r, true)) return out;
   if (state.accelerations.size() == s.n) {
     for (int i = 0; i < s.model->node_count(); ++i) {

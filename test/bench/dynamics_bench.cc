@@ -6,8 +6,11 @@
 //  - BM_NewmarkCoarse/N: the same at Δt = 0.1 s;
 //  - BM_NewmarkHht/N: the same at Δt = 0.1 s with HHT α = −0.05 (ALPNEW; γ = 1/2 − α,
 //    β = (1 − α)²/4): the small numerical damping of the unresolved axial modes (EA/l ≈ 1.7e8
-//    N/m against M/(βΔt²) ≈ 6e6 N/m) that otherwise keep ringing and make a grounded
-//    tension-only element switch slack/taut in every Newton iteration (step failures);
+//    N/m against M/(βΔt²) ≈ 6e6 N/m), the configuration test/solve/dynamics_orcaflex_test.cc
+//    checks within 3 %; BM_NewmarkHhtFine/N at Δt = 0.05 s. (The trapezoidal rule fails on a
+//    grounded element switching slack/taut in every Newton iteration: 87k step reductions.
+//    Re-forming K* on a slack/taut change cures that, but made WD0050's A2 grow without bound:
+//    not in the stepper yet.)
 //  - BM_Dim/N: DIM at its own estimated stable step (DT ≤ 0);
 // each reported as the real-time factor (counter rt_factor = simulated / CPU seconds; the
 // target is ≥ 2000 for Newmark at the 3 % accuracy and ≥ 400 for DIM on WD0050), with the
@@ -16,16 +19,35 @@
 // from −10 s to 20 s and the fairlead tension extremes over 0-20 s are compared with
 // OrcaFlex's (counters dmin_pct, dmax_pct: the accuracy the speed is measured at; omitted when
 // the reference files are not found: set SEADYN_SOURCE_DIR to the source tree).
+//
+// Live stepping (issue 5 acceptance, "a 1,000-element tether keeps real time"): BM_LiveTether/N
+// does what seadyn_node does on test/ros/decks/tether_N.sdn (N = 100, 1000) under
+// scripts/demo_figures: the deck's DEAD, then its DYN with the iterated Newmark (the node's
+// default solver), stepped by Stepper::AdvanceTo in calls of 0.02 s (one per 50 Hz publish) with
+// node 1 moved as the demo driver's Odometry moves it (1 m/s along −X from rest, a 30° turn over
+// 10-15 s; velocity from the twist, acceleration by differencing successive velocities, as the
+// node does) and the payout end at node 1 paying out 0.2 m/s over 5-10 s (live growth, a new
+// element per deck PAYO length). Counters: rt_factor = simulated / wall seconds of the
+// AdvanceTo calls (what the node's diagnostics report; the machine's load counts),
+// rt_factor_cpu = simulated / process CPU seconds, us_per_call, substeps, Newton iterations a
+// call (mean, and largest after the first second), step reductions, the smallest step.
+// BM_LiveTetherLagging/1000: the first 8 s with the inputs of a node lagging at 0.4× (the
+// vehicle 2.5× further each call than its velocity says). SEADYN_BENCH_TRACE=1
+// prints every call that did not take one step at DT (time, sub-steps, iterations, reductions,
+// last Δt, first message).
 
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Core>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -195,14 +217,221 @@ void BM_NewmarkCoarse(benchmark::State& bs) { Bench(bs, Config{}, kNewmarkSolu, 
 void BM_NewmarkHht(benchmark::State& bs) {
   Bench(bs, Config{solve::DynamicMethod::kNewmarkIterated, -0.05}, kNewmarkSolu, 0.1);
 }
+void BM_NewmarkHhtFine(benchmark::State& bs) {
+  Bench(bs, Config{solve::DynamicMethod::kNewmarkIterated, -0.05}, kNewmarkSolu, 0.05);
+}
 void BM_Dim(benchmark::State& bs) {
   Bench(bs, Config{solve::DynamicMethod::kDim, 0.0}, "SOLU,DIM", 0.0);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Live stepping of the node's tether decks.
+
+constexpr double kLiveDt = 0.02;       // s, one AdvanceTo per 50 Hz publish
+constexpr double kLiveSeconds = 20.0;  // simulated
+constexpr double kTowSpeed = 1.0;      // m/s (scripts/demo_figures: speed:=1.0)
+constexpr double kTurnStart = 10.0, kTurnDuration = 5.0, kTurnDeg = 30.0;  // demo driver
+constexpr double kPayoutRate = 0.2, kPayoutStart = 5.0, kPayoutDuration = 5.0;
+
+/// Reads `relative` (a path in the source tree), or returns false.
+bool ReadSourceFile(const std::string& relative, std::string* text) {
+  std::vector<std::string> roots;
+  if (const char* env = std::getenv("SEADYN_SOURCE_DIR")) roots.emplace_back(env);
+  std::string here = __FILE__;
+  const std::size_t cut = here.rfind("test/bench/");
+  if (cut != std::string::npos) roots.push_back(here.substr(0, cut));
+  roots.emplace_back(".");
+  roots.emplace_back("..");
+  roots.emplace_back("../..");
+  for (const std::string& root : roots) {
+    std::ifstream in(root + "/" + relative);
+    if (!in) continue;
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    *text = ss.str();
+    return true;
+  }
+  return false;
+}
+
+/// The node's start-up on a deck: its DEAD/LIVE SAOs up to the first DYN, then the DYN's
+/// options as LiveModel sets them (iterated Newmark, live growth, no end).
+struct LiveSetup {
+  seadyn::deck::Deck deck;
+  std::optional<seadyn::model::BuildResult> built;
+  seadyn::model::State state;
+  const seadyn::deck::Sao* dyn = nullptr;
+  solve::DynamicOptions options;
+  bool ok = false;
+};
+
+bool PrepareLive(const std::string& deck_path, LiveSetup* p) {
+  std::string text;
+  if (!ReadSourceFile(deck_path, &text)) return false;
+  seadyn::deck::Diagnostics diags(deck_path);
+  p->deck = seadyn::deck::ReadDeck(text, &diags);
+  if (diags.has_errors() || p->deck.problems.empty()) return false;
+  const seadyn::deck::Problem& prob = p->deck.problems[0];
+  p->built = seadyn::model::BuildModel(prob.definition, &diags);
+  if (!p->built) return false;
+  p->state = p->built->state;
+  for (const seadyn::deck::Sao& sao : prob.saos) {
+    if (sao.type == seadyn::deck::SaoType::kDyn) {
+      p->dyn = &sao;
+      break;
+    }
+    if (sao.type != seadyn::deck::SaoType::kDead && sao.type != seadyn::deck::SaoType::kLive) {
+      continue;
+    }
+    solve::StaticContext sctx;
+    solve::StaticResult r = solve::SolveStatic(p->built->model, sao, sctx, p->state);
+    if (r.summary.failed()) return false;
+    p->state = std::move(r.state);
+  }
+  if (p->dyn == nullptr) return false;
+  p->state.time = 0.0;
+  p->options =
+      solve::DynamicOptions::FromSao(*p->dyn).WithMethod(solve::DynamicMethod::kNewmarkIterated);
+  p->options.payout.grow_without_reserve = true;
+  p->options.tmax = 1e30;
+  p->ok = true;
+  return true;
+}
+
+/// The demo driver's tow point: 1 m/s along −X from rest, turning by kTurnDeg over the turn.
+struct TowDriver {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d previous_velocity = Eigen::Vector3d::Zero();
+  bool has_sample = false;
+
+  /// The Odometry sample at time t (the driver integrates x += v·Δt at its own rate).
+  void Advance(double t, double dt) {
+    const double u = std::clamp((t - kTurnStart) / kTurnDuration, 0.0, 1.0);
+    const double heading = M_PI - kTurnDeg * M_PI / 180.0 * (3 * u * u - 2 * u * u * u);
+    previous_velocity = velocity;
+    velocity = kTowSpeed * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+    position += velocity * dt;
+  }
+  /// The node's differenced acceleration (zero for the first sample).
+  Eigen::Vector3d acceleration(double dt) const {
+    return has_sample ? Eigen::Vector3d((velocity - previous_velocity) / dt)
+                      : Eigen::Vector3d::Zero();
+  }
+};
+
+struct LiveStats {
+  double wall = 0.0;  // s in AdvanceTo
+  double cpu = 0.0;   // process CPU s in AdvanceTo
+  double simulated = 0.0;
+  long calls = 0, substeps = 0, iterations = 0, reductions = 0, rebuilt = 0;
+  int max_iterations = 0;  // in one call, after the first second
+  double min_dt = 1e300;
+  bool failed = false;
+  std::string failure;
+};
+
+/// `drag` > 1: the inputs of a node that lags the vehicle by that factor (src/ros/node.cc before
+/// its input fix: each call's position is the latest sample, drag·Δt of motion ahead, with the
+/// sample's velocity): positions inconsistent with the velocities.
+void RunLive(const LiveSetup& p, double seconds, bool trace, LiveStats* st, double drag = 1.0) {
+  *st = LiveStats{};
+  seadyn::model::State state = p.state;
+  solve::Summary failure;
+  solve::DynamicContext ctx;
+  ctx.label = "live DYN";
+  std::optional<solve::Stepper> stepper =
+      solve::Stepper::Create(p.built->model, p.dyn, p.options, ctx, &state, &failure);
+  if (!stepper) {
+    st->failed = true;
+    st->failure = failure.messages.empty() ? "Create failed" : failure.messages.back();
+    return;
+  }
+  TowDriver drive;
+  drive.position = state.positions.segment<3>(0);
+  solve::StepInputs in;
+  in.moved.resize(1);
+  in.moved[0].node = 1;
+  in.payout_rate.assign(1, 0.0);
+  const long calls = std::lround(seconds / kLiveDt);
+  for (long k = 0; k < calls; ++k) {
+    const double t0 = state.time;
+    const double target = static_cast<double>(k + 1) * kLiveDt;
+    drive.Advance(t0, drag * kLiveDt);
+    in.moved[0].position = drive.position;
+    in.moved[0].velocity = drive.velocity;
+    in.moved[0].acceleration = drive.acceleration(kLiveDt);
+    drive.has_sample = true;
+    const bool paying = t0 >= kPayoutStart - 1e-9 && t0 < kPayoutStart + kPayoutDuration - 1e-9;
+    in.payout_rate[0] = paying ? kPayoutRate : 0.0;
+    const auto w0 = std::chrono::steady_clock::now();
+    const double c0 = CpuSeconds();
+    const solve::StepReport r = stepper->AdvanceTo(target, in, &state);
+    st->cpu += CpuSeconds() - c0;
+    st->wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    ++st->calls;
+    st->substeps += r.substeps;
+    st->iterations += r.iterations;
+    st->reductions += r.reductions;
+    st->rebuilt += r.rebuilt ? 1 : 0;
+    if (target > 1.0) st->max_iterations = std::max(st->max_iterations, r.iterations);
+    if (r.substeps > 0) st->min_dt = std::min(st->min_dt, r.dt);
+    if (trace && (r.substeps != 1 || r.reductions > 0 || r.failed())) {
+      std::fprintf(stderr, "t %.2f substeps %d iterations %d reductions %d dt %.3g%s%s\n",
+                   state.time, r.substeps, r.iterations, r.reductions, r.dt,
+                   r.messages.empty() ? "" : " : ",
+                   r.messages.empty() ? "" : r.messages.front().c_str());
+    }
+    if (r.failed()) {
+      st->failed = true;
+      st->failure = r.messages.empty() ? "step failed" : r.messages.back();
+      break;
+    }
+  }
+  st->simulated = state.time;
+}
+
+void LiveBench(benchmark::State& bs, double seconds, double drag) {
+  const int elements = static_cast<int>(bs.range(0));
+  LiveSetup p;
+  if (!PrepareLive("test/ros/decks/tether_" + std::to_string(elements) + ".sdn", &p)) {
+    bs.SkipWithError("deck not found or its DEAD failed (set SEADYN_SOURCE_DIR)");
+    return;
+  }
+  const char* trace_env = std::getenv("SEADYN_BENCH_TRACE");
+  const bool trace = trace_env != nullptr && trace_env[0] != '\0' && trace_env[0] != '0';
+  LiveStats st;
+  for (auto _ : bs) {
+    RunLive(p, seconds, trace, &st, drag);
+    if (st.failed) {
+      bs.SkipWithError(st.failure.c_str());
+      return;
+    }
+  }
+  const double calls = static_cast<double>(std::max(st.calls, 1L));
+  bs.counters["rt_factor"] = st.simulated / st.wall;
+  bs.counters["rt_factor_cpu"] = st.simulated / st.cpu;
+  bs.counters["us_per_call"] = 1e6 * st.wall / calls;
+  bs.counters["substeps"] = static_cast<double>(st.substeps) / calls;
+  bs.counters["it_per_call"] = static_cast<double>(st.iterations) / calls;
+  bs.counters["max_it"] = st.max_iterations;
+  bs.counters["reductions"] = static_cast<double>(st.reductions);
+  bs.counters["min_dt"] = st.min_dt;
+  bs.SetLabel("tether_" + std::to_string(elements) + ".sdn");
+}
+
+void BM_LiveTether(benchmark::State& bs) { LiveBench(bs, kLiveSeconds, 1.0); }
+/// The node's inputs when it lagged at 0.4x (the vehicle 2.5x further each call than its
+/// velocity says), the first 8 s (tow and payout start): how the stepper copes with them.
+void BM_LiveTetherLagging(benchmark::State& bs) { LiveBench(bs, 8.0, 2.5); }
+
 BENCHMARK(BM_Newmark)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_NewmarkCoarse)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_NewmarkHht)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_NewmarkHhtFine)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Dim)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_LiveTether)->Arg(100)->Arg(1000)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_LiveTetherLagging)->Arg(1000)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

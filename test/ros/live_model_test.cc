@@ -187,5 +187,39 @@ TEST(RosLiveModel, CheckRequestsParseWithTheDeckParser) {
                         "number must be given"}));
 }
 
+// A failed live step (test/ros/decks/hanging_fail.sdn: two Newton iterations allowed, the step
+// forced) keeps the last good state bit for bit and says why in the manual's words.
+TEST(RosLiveModel, FailedStepKeepsTheLastGoodState) {
+  LiveOptions o;
+  std::string why;
+  ASSERT_TRUE(run::ReadFile(std::string(SEADYN_SOURCE_DIR) + "/test/ros/decks/hanging_fail.sdn",
+                            &o.deck_text, &why))
+      << why;
+  o.attached_nodes = {1};
+  StartupReport r;
+  std::optional<LiveModel> live = LiveModel::Create(o, &r);
+  ASSERT_TRUE(live);
+  solve::StepInputs in;
+  solve::StepInputs::Motion mo;
+  mo.node = 1;
+  mo.position = live->state().position(model::NodeId{1});
+  in.moved.push_back(mo);
+  for (int k = 1; k <= 5; ++k) ASSERT_FALSE(live->AdvanceTo(0.02 * k, in).failed()) << k;
+  const model::State good = live->state();
+  in.moved[0].position.x() += 3.0;  // 3 m within one period
+  const solve::StepReport rep = live->AdvanceTo(0.12, in);
+  ASSERT_TRUE(rep.failed());
+  ASSERT_FALSE(rep.messages.empty());
+  EXPECT_EQ(rep.messages.back().rfind("DYNAMIC SOLUTION DOES NOT CONVERGE AT TIME 0.11 WITH A TIME "
+                                      "INCREMENT OF 0.01 LAST TWO NORMS ",
+                                      0),
+            0u)
+      << rep.messages.back();
+  EXPECT_EQ(live->time(), good.time);
+  EXPECT_EQ(live->state().positions, good.positions);
+  EXPECT_EQ(live->state().velocities, good.velocities);
+  EXPECT_EQ(live->state().tensions, good.tensions);
+}
+
 }  // namespace
 }  // namespace seadyn::rosnode

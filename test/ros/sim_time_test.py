@@ -4,9 +4,10 @@
 Checks: nothing is stepped before the first /clock; the published stamps follow the clock and
 the simulation time advances by the clock's advance; a current (held after its timeout) trails
 the cable; the clock going backwards resets the model to its start-up state (the first state
-after it is at rest at its start); replaying the same clock sequence gives the same states at
-the same simulation times to 1e-3 of the trail offset (measured 3.8e-5 m: not yet bit for
-bit, see the README).
+after it is at rest at its start); every publish period the clock passes gives one state, on the
+grid k x period; replaying the same clock sequence with the same inputs gives the same states
+bit for bit (positions, velocities, tensions and unstretched lengths compared with ==: the
+message carries the doubles themselves, no formatting stands in the way).
 """
 import sys
 import threading
@@ -74,12 +75,11 @@ class SimTimeTest(unittest.TestCase):
         # Run 1 from t = 100 s.
         end = self.drive(100.0, 10.0)
         run1 = self.take()
-        self.assertGreater(len(run1), 0.5 * 10.0 / STEP)  # ticks may coalesce under load
         last = run1[-1]
         stamp = last.header.stamp.to_sec()
         self.assertLessEqual(stamp, end + 1e-6)
         self.assertGreater(stamp, end - 3 * STEP)
-        # The simulation time advanced by the clock's advance (from the first tick).
+        # The simulation time advanced by the clock's advance (from the first message).
         self.assertAlmostEqual(last.sim_time - run1[0].sim_time,
                                stamp - run1[0].header.stamp.to_sec(), delta=1e-6)
         self.assertGreater(last.sim_time, 10.0 - 3 * STEP)
@@ -95,26 +95,31 @@ class SimTimeTest(unittest.TestCase):
         self.assertLess(abs(first.positions[-1].x - first.positions[0].x), 0.05 * x_end)
         self.assertAlmostEqual(first.header.stamp.to_sec(), 50.0 + first.sim_time, delta=2 * STEP)
         self.assertLessEqual(run2[-1].header.stamp.to_sec(), end2 + 1e-6)
-        # Deterministic: the same clock sequence gave the same states at the same times.
-        by_time = {round(s.sim_time, 6): s for s in run1}
-        common = [s for s in run2 if round(s.sim_time, 6) in by_time]
-        self.assertGreater(len(common), 0.5 * len(run2))
-        worst = 0.0
+        # One state per publish period the clock passed, on the grid (and the start state).
+        n = int(round(10.0 / STEP))
+        for run, start in ((run1, 100.0), (run2, 50.0)):
+            self.assertEqual(len(run), n + 1)
+            for k, st in enumerate(run):
+                self.assertAlmostEqual(st.sim_time, k * STEP, delta=1e-9)
+                self.assertAlmostEqual(st.header.stamp.to_sec(), start + k * STEP, delta=2e-9)
+        # Deterministic: the same clock sequence and inputs gave the same states, bit for bit.
+        differences = 0
         first_bad = None
-        for s in common:
-            r = by_time[round(s.sim_time, 6)]
-            for p, q in zip(s.positions, r.positions):
-                worst = max(worst, abs(p.x - q.x), abs(p.y - q.y), abs(p.z - q.z))
-            if worst > 1e-9 and first_bad is None:
-                first_bad = s.sim_time
-        sys.__stderr__.write('sim time: first difference at %s; run 1 times %s; run 2 times %s\n' % (
-            first_bad, [round(s.sim_time, 3) for s in run1[:8]], [round(s.sim_time, 3) for s in run2[:8]]))
-        sys.__stderr__.write('sim time: %d states, %d at common times, largest position '
-                             'difference %.3g m\n' % (len(run2), len(common), worst))
-        # Not bit for bit (open, see the README): the replay differs by about 4e-5 m from the
-        # first state after a coalesced timer event on, the same in every run of this test.
-        # Guarded here at 1e-3 of the trail offset.
-        self.assertLess(worst, 1e-3 * x_end)
+        worst = 0.0
+        for a, b in zip(run1, run2):
+            same = (a.sim_time == b.sim_time and a.status == b.status and
+                    a.positions == b.positions and a.velocities == b.velocities and
+                    list(a.tensions) == list(b.tensions) and
+                    list(a.unstretched_lengths) == list(b.unstretched_lengths))
+            if not same:
+                differences += 1
+                if first_bad is None:
+                    first_bad = a.sim_time
+                for p, q in zip(a.positions, b.positions):
+                    worst = max(worst, abs(p.x - q.x), abs(p.y - q.y), abs(p.z - q.z))
+        sys.__stderr__.write('sim time: %d states per run, %d differ (first at %s), largest position '
+                             'difference %.3g m\n' % (len(run1), differences, first_bad, worst))
+        self.assertEqual(differences, 0)
 
 
 if __name__ == '__main__':

@@ -382,10 +382,9 @@ TEST(DynamicsDamping, ReidNoaaStandardLinearSolid) {
 // Reid-NOAA at an instant: the Maxwell branch's tension belongs to the state. After 7 steps
 // the branch carries T_v ≠ 0 (State::viscous_tensions, in State::tensions too); the reaction at
 // the fixed node is the element's whole tension, and a following DYN (a new Stepper from that
-// state, not a continuation) starts from the acceleration (T − W)/m with that tension. (Fails
-// with the Maxwell branch left out of the forces at h = 0: requests-TETHER.md, DAMP 1; disabled
-// until that change is in src/solve/stepper.cc, then drop the DISABLED_ prefix.)
-TEST(DynamicsDamping, DISABLED_ReidNoaaBranchTensionAtAnInstant) {
+// state, not a continuation) starts from the acceleration (T − W)/m with that tension. (It failed
+// while the Maxwell branch was left out of the forces at h = 0.)
+TEST(DynamicsDamping, ReidNoaaBranchTensionAtAnInstant) {
   const double ea1 = 0.2 * kEA, ca1 = ea1 / Omega();
   char dyn[128];
   std::snprintf(dyn, sizeof dyn, "DYN\nTIME,%.17g,1\nSOLU,RFB,,1e-10,1e-10,W13,50\n",
@@ -423,9 +422,8 @@ TEST(DynamicsDamping, DISABLED_ReidNoaaBranchTensionAtAnInstant) {
 // A tension-only element (KOMP 0) with material damping does not push: the spring-mass
 // released 0.05 m above the element's unstretched length falls, snaps the element taut and
 // rebounds; while the element is taut (l > l0) and contracting fast, the damping force must not
-// take the total tension below zero (without the limit Kelvin CA1 6000 N·s gives −319 N and
-// Reid-NOAA −273 N: requests-TETHER.md, DAMP 2; disabled until that change is in
-// src/solve/stepper.cc, then drop the DISABLED_ prefix).
+// take the total tension below zero (without the limit Kelvin CA1 6000 N·s gave −319 N and
+// Reid-NOAA −273 N).
 void CheckNoCompression(double ca1, double ea1) {
   char buf[640];
   std::snprintf(buf, sizeof buf,
@@ -463,7 +461,7 @@ void CheckNoCompression(double ca1, double ea1) {
   EXPECT_GE(lowest, 0.0) << "a taut tension-only element pushed";
 }
 
-TEST(DynamicsDamping, DISABLED_TensionOnlyDampedElementDoesNotPush) {
+TEST(DynamicsDamping, TensionOnlyDampedElementDoesNotPush) {
   CheckNoCompression(6000.0, 0.0);                     // Kelvin
   CheckNoCompression(0.2 * kEA / Omega(), 0.2 * kEA);  // Reid-NOAA
 }

@@ -134,6 +134,7 @@ TEST(DynamicsOrcaflex, FairleadTensionExtremesWithinThreePercent) {
           // snaps). Only sanity is asserted: the extremes bracket the static tension.
           EXPECT_LT(e.min_kn, ref_min * 1.5) << c.name << " " << motion;
           EXPECT_GT(e.max_kn, ref_max * 0.9) << c.name << " " << motion;
+          EXPECT_LT(e.max_kn, ref_max * 1.5) << c.name << " " << motion;
         }
       }
     }
