@@ -144,8 +144,9 @@ struct SeadynNode::Impl {
   // Statistics for the diagnostics.
   double step_wall = 0.0, rtf = 0.0, max_tension_ratio = 0.0, max_tension = 0.0;
   int overruns = 0, steps = 0, iterations = 0, slack = 0, failures = 0;
-  /// Ticks that found the model more than 5 periods behind the clock (the process was not
-  /// scheduled, or a step took that long) and skipped ahead: simulation time lost.
+  /// Wall-clock ticks that found the model more than kMaxLag behind the clock (the process was
+  /// not scheduled, or the model is slower than real time) and skipped ahead: simulation time
+  /// lost. (Up to kMaxLag the node catches up, kCatchUpPeriods periods a tick.)
   int skips = 0;
   double skipped = 0.0;  ///< s of simulation time skipped
   double residual = 0.0;
@@ -525,6 +526,18 @@ struct SeadynNode::Impl {
     current_gate.Start(n);
   }
 
+  /// Time went backwards (a simulator restarted): back to the start-up state; the clock then
+  /// restarts at `now` (AdoptFrames clears clock_started). Returns whether it did.
+  bool ResetIfClockWentBack(const ::ros::Time& now) {
+    if (!clock_started || !(now < last_now)) return false;
+    ROS_WARN("seadyn_node: time went backwards (%.3f -> %.3f): model reset", last_now.toSec(),
+             now.toSec());
+    live->Reset();
+    ++generation;
+    AdoptFrames();
+    return true;
+  }
+
   ::ros::Time StampOf(double sim_time) const {
     // t0 + a Duration (not a sum of seconds: a double of 1.8e9 s resolves only 0.2 µs).
     const double d = sim_time - sim_base;
@@ -558,14 +571,7 @@ struct SeadynNode::Impl {
   /// same /clock sequence with the same inputs gives the same states bit for bit.
   void StepToClock(const ::ros::Time& now) {
     if (now.isZero()) return;
-    if (clock_started && now < last_now) {
-      // Time went backwards (a simulator restarted): back to the start-up state.
-      ROS_WARN("seadyn_node: time went backwards (%.3f -> %.3f): model reset", last_now.toSec(),
-               now.toSec());
-      live->Reset();
-      ++generation;
-      AdoptFrames();  // the clock restarts here
-    }
+    ResetIfClockWentBack(now);
     const double period = 1e-9 * static_cast<double>(period_ns);
     if (!clock_started) {
       StartClock(now);
@@ -659,16 +665,8 @@ struct SeadynNode::Impl {
   void StepAndPublish() {
     const ::ros::Time now = ::ros::Time::now();
     if (now.isZero()) return;  // use_sim_time without /clock yet
+    ResetIfClockWentBack(now);
     if (!clock_started) StartClock(now);
-    if (now < last_now) {
-      // Time went backwards: back to the start-up state.
-      ROS_WARN("seadyn_node: time went backwards (%.3f -> %.3f): model reset", last_now.toSec(),
-               now.toSec());
-      live->Reset();
-      ++generation;
-      AdoptFrames();
-      StartClock(now);
-    }
     last_now = now;
     const double period = 1.0 / opt.publish_rate;
     double target = opt.realtime ? sim_base + (now - t0).toSec() : live->time() + period;

@@ -153,17 +153,23 @@ bool RunOnce(const Prepared& p, const Config& cfg, double t_end, int fairlead, R
   return true;
 }
 
-/// OrcaFlex's fairlead tension extremes (kN) of case `c`, A1; false when the file is missing.
-bool ReferenceExtremes(const ChainCase& c, double* min_kn, double* max_kn) {
+/// Where the source tree may be: $SEADYN_SOURCE_DIR, this file's tree, then the working
+/// directory and its parents (the reference files and decks are read from there).
+std::vector<std::string> SourceRoots() {
   std::vector<std::string> roots;
   if (const char* env = std::getenv("SEADYN_SOURCE_DIR")) roots.emplace_back(env);
-  std::string here = __FILE__;  // .../test/bench/dynamics_bench.cc
+  const std::string here = __FILE__;  // .../test/bench/dynamics_bench.cc
   const std::size_t cut = here.rfind("test/bench/");
   if (cut != std::string::npos) roots.push_back(here.substr(0, cut));
   roots.emplace_back(".");
   roots.emplace_back("..");
   roots.emplace_back("../..");
-  for (const std::string& root : roots) {
+  return roots;
+}
+
+/// OrcaFlex's fairlead tension extremes (kN) of case `c`, A1; false when the file is missing.
+bool ReferenceExtremes(const ChainCase& c, double* min_kn, double* max_kn) {
+  for (const std::string& root : SourceRoots()) {
     std::vector<double> t, ref;
     const std::string path =
         root + "/test/solve/reference/orcaflex-chain/" + c.name + "_Chain_ZZP1_A1.txt";
@@ -235,15 +241,7 @@ constexpr double kPayoutRate = 0.2, kPayoutStart = 5.0, kPayoutDuration = 5.0;
 
 /// Reads `relative` (a path in the source tree), or returns false.
 bool ReadSourceFile(const std::string& relative, std::string* text) {
-  std::vector<std::string> roots;
-  if (const char* env = std::getenv("SEADYN_SOURCE_DIR")) roots.emplace_back(env);
-  std::string here = __FILE__;
-  const std::size_t cut = here.rfind("test/bench/");
-  if (cut != std::string::npos) roots.push_back(here.substr(0, cut));
-  roots.emplace_back(".");
-  roots.emplace_back("..");
-  roots.emplace_back("../..");
-  for (const std::string& root : roots) {
+  for (const std::string& root : SourceRoots()) {
     std::ifstream in(root + "/" + relative);
     if (!in) continue;
     std::ostringstream ss;
