@@ -136,6 +136,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/solve/dynamics_pendulum_test.cc
   test/solve/dynamics_string_test.cc
   test/solve/dynamics_damping_test.cc
+  test/solve/seabed_test.cc
   test/solve/dynamics_run_test.cc
   test/solve/dynamics_alloc_test.cc
   test/solve/dynamics_orcaflex_test.cc

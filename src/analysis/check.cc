@@ -149,6 +149,21 @@ bool HasLimits(const model::Model& model, int node, bool* bottom_limit) {
   return any;
 }
 
+/// On an elastic seabed (LIMI KBOT > 0, our extension): the node is at or below it in `state`
+/// (within TOLIM). Such a node is never held by a constraint: the seabed's spring carries it.
+bool OnElasticSeabed(const model::Model& model, const model::State& state, int node) {
+  const model::Gravity& g = model.flags.gravity;
+  if (!g.active()) return false;
+  for (const model::LimitLocation& l : model.limit_locations) {
+    if (l.node.number != node) continue;
+    const model::LimitSet& ls = model.limits[static_cast<std::size_t>(l.limit_index)];
+    if (!ls.elastic()) continue;
+    const double height = -g.sign * state.positions[3 * (node - 1) + g.axis];
+    if (height <= -g.sign * ls.coordinate + ls.tolerance) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string_view KindKeyword(deck::CheckKind kind) {
@@ -418,8 +433,10 @@ CheckResult RunChecks(const model::Model& model, const deck::Sao& sao, const Che
         // On the bottom: held in its vertical component in the state (a fixed node, or an
         // imposed bottom limit); a node with only a bottom limit that is not imposed, or a
         // free node, has lifted off (or never reached) the bottom (reading of 7.4.2 note 4).
+        // On an elastic seabed: at or below it.
         const bool held =
-            state.constraint(model::NodeId{req.id}, gravity.axis) != model::Constraint::kFree;
+            state.constraint(model::NodeId{req.id}, gravity.axis) != model::Constraint::kFree ||
+            OnElasticSeabed(model, state, req.id);
         if (!held) {
           report("ANCHOR NOT ON BOTTOM AT NODE " + std::to_string(req.id), "");
           continue;

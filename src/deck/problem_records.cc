@@ -43,7 +43,7 @@ constexpr int kElemWords = 11;
 constexpr int kFlowWords = 12;
 constexpr int kFluiWords = 4;
 constexpr int kInveWords = 4;
-constexpr int kLimiWords = 5;
+constexpr int kLimiWords = 9;  // 5 of the manual, 6 to 9 our elastic seabed
 constexpr int kLineWords = 10;
 constexpr int kLlocWords = 4;
 constexpr int kNodeWords = 9;
@@ -333,6 +333,29 @@ LimiRecord ParseLimi(RawRecord&& rec, int ordinal, Diagnostics* diags) {
     default:
       InvalidCode(r, 5, "JANCR", jancr,
                   "0 surface limit, 1 bottom limit, 3 bottom limit holding all components");
+  }
+  out.seabed_stiffness = NonNegative(r, 6, "KBOT");
+  out.seabed_damping = NonNegative(r, 7, "CBOT");
+  out.friction = NonNegative(r, 8, "FRIC");
+  out.friction_velocity = NonNegative(r, 9, "VFRIC");
+  const bool seabed = out.seabed_stiffness > 0.0;
+  if (!seabed) {
+    for (int w = 7; w <= 9; ++w) {
+      if (r.Nonzero(w)) {
+        r.Error(w,
+                w == 7   ? "CBOT"
+                : w == 8 ? "FRIC"
+                         : "VFRIC",
+                "needs an elastic seabed: KBOT (word 6) > 0");
+        break;
+      }
+    }
+  } else if (out.kind == LimitKind::kSurface) {
+    r.Error(6, "KBOT", "an elastic seabed is a bottom limit: JANCR (word 5) must be 1 or 3");
+  }
+  if (seabed && out.friction > 0.0 && !(out.friction_velocity > 0.0)) {
+    r.Error(9, "VFRIC",
+            "friction (FRIC > 0) needs the velocity above which it is fully developed (L/T, > 0)");
   }
   return out;
 }

@@ -26,7 +26,7 @@ const std::vector<RecordNames>& Tables() {
       {"FLOW", {"I", "IFLCOD"}},
       {"FLUI", {"FDEPTH", "CODE", "FVISC", "FGAM"}},
       {"INVE", {"FRCVY", "FLNVY", "FDIVY", "INVENT"}},
-      {"LIMI", {"LIMIT", "CORDLM", "TOLIM", "RELFAC", "JANCR"}},
+      {"LIMI", {"LIMIT", "CORDLM", "TOLIM", "RELFAC", "JANCR", "KBOT", "CBOT", "FRIC", "VFRIC"}},
       {"LINE", {"NUMN", "NOLD", "I", "KSKP", "NBC", "NFIRST", "NCAT", "GCATW", "GCATH", "LIMCAT"}},
       {"LLOC", {"LIMSET", "LBEG", "LEND", "LINC"}},
       {"MATE",

@@ -475,6 +475,10 @@ void Builder::Limits() {
     s.release_factor = r.release_factor;
     s.kind = r.kind;
     s.record_index = i;
+    s.seabed_stiffness = r.seabed_stiffness;
+    s.seabed_damping = r.seabed_damping;
+    s.friction = r.friction;
+    s.friction_velocity = r.friction_velocity;
     model_.limits.push_back(s);
   }
 }

@@ -290,6 +290,11 @@ std::string EchoModel(const deck::ProblemDefinition& def, const model::BuildResu
       out += Pad(std::to_string(l.number), 9) + Pad(Num(l.coordinate), 13) +
              Pad(Num(l.tolerance), 13) + Pad(Num(l.release_factor), 13) +
              Pad(std::to_string(static_cast<int>(l.kind)), 7) + "\n";
+      if (l.elastic()) {  // our extension, LIMI words 6 to 9
+        out += "         elastic seabed: KBOT " + Num(l.seabed_stiffness) + ", CBOT " +
+               Num(l.seabed_damping) + ", FRIC " + Num(l.friction) + ", VFRIC " +
+               Num(l.friction_velocity) + "\n";
+      }
     }
     out += "\n LIMIT LOCATIONS\n";
     for (const model::LimitLocation& l : m.limit_locations) {

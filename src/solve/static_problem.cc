@@ -523,11 +523,24 @@ bool StaticProblem::Setup(const StaticContext& context, const model::State& star
   // ---- Limits.
   if (m.flags.gravity.active()) {
     const int axis = m.flags.gravity.axis;
+    seabed_of_node_.assign(static_cast<std::size_t>(nn), -1);
     for (const model::LimitLocation& ll : m.limit_locations) {
       LimitPoint lp;
       lp.node = ll.node.index();
       lp.limit_index = ll.limit_index;
       const model::LimitSet& ls = m.limits[static_cast<std::size_t>(ll.limit_index)];
+      if (ls.elastic()) {
+        // A later LLOC of the same node replaces the earlier one (as for the rigid limits,
+        // where the last one listed acts last).
+        int& slot = seabed_of_node_[static_cast<std::size_t>(lp.node)];
+        if (slot < 0) {
+          slot = static_cast<int>(seabed_.size());
+          seabed_.push_back({lp.node, ll.limit_index, 0.0});
+        } else {
+          seabed_[static_cast<std::size_t>(slot)].limit_index = ll.limit_index;
+        }
+        continue;
+      }
       for (int j = 0; j < 3; ++j) {
         const bool affected = ls.kind == model::LimitKind::kBottomAllComponents || j == axis;
         const int c = 3 * lp.node + j;
@@ -540,6 +553,18 @@ bool StaticProblem::Setup(const StaticContext& context, const model::State& star
       if (!lp.controls[static_cast<std::size_t>(axis)]) continue;
       limits_.push_back(lp);
     }
+  }
+  if (!seabed_.empty()) {
+    SeabedAreas();
+    for (const SeabedContact& sc : seabed_) {
+      if (sc.area > 0.0) continue;
+      const model::LimitSet& ls = m.limits[static_cast<std::size_t>(sc.limit_index)];
+      errors.General(label_ + ": node " + Num(sc.node + 1) +
+                     " is on the elastic seabed of limit set " + Num(ls.number) +
+                     " (LIMI KBOT > 0) but has no contact area: none of its active elements has a "
+                     "diameter (MATE DIAM) and a length");
+    }
+    if (errors.any()) return false;
   }
   // Initial imposition: a node at its limit (within TOLIM) or beyond is put on it.
   ApplyPrescribed(start_load_factor_, &start_positions_);
@@ -943,6 +968,7 @@ bool StaticProblem::Residual(const LoadFactors& f, const Eigen::VectorXd& x, Eig
       return false;
     }
   }
+  if (!seabed_.empty()) AddSeabed(x, r);
   node_force_scale_.setZero();
   ElementResult er;
   for (int e = 0; e < element_count(); ++e) {
@@ -1035,6 +1061,20 @@ bool StaticProblem::Tangent(double /*load_factor*/, const Eigen::VectorXd& x,
     }
   }
   const int nc = component_count();
+  if (!seabed_.empty()) {
+    const int axis = model_->flags.gravity.axis;
+    for (const SeabedContact& sc : seabed_) {
+      double p = 0.0, pressure = 0.0;
+      SeabedPressure(sc, x, &p, &pressure);
+      // On or below the seabed: the spring's stiffness also at p = 0, so that a node resting
+      // exactly on it (a DEAD start laid on the bottom) is not left without vertical stiffness.
+      if (p < 0.0 || pressure < 0.0) continue;
+      const int c = 3 * sc.node + axis;
+      if (!free[static_cast<std::size_t>(c)]) continue;
+      const model::LimitSet& ls = model_->limits[static_cast<std::size_t>(sc.limit_index)];
+      v[diagonal_slot_[static_cast<std::size_t>(c)]] += ls.seabed_stiffness * sc.area;
+    }
+  }
   if (options.damping > 0.0) {
     for (int n = 0; n < model_->node_count(); ++n) {
       const double dn =
@@ -1104,6 +1144,74 @@ std::vector<Reaction> StaticProblem::Reactions(const Eigen::VectorXd& r) const {
     if (any) out.push_back(rc);
   }
   return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Elastic seabed (our extension; see the header)
+
+void StaticProblem::SeabedAreas() {
+  for (SeabedContact& sc : seabed_) sc.area = 0.0;
+  for (const ElementData& d : elements_) {
+    if (!d.active || !(d.l0 > 0.0)) continue;
+    const double half = 0.5 * d.diameter * d.l0;
+    for (int node : {d.a, d.b}) {
+      const int i = seabed_of_node_[static_cast<std::size_t>(node)];
+      if (i >= 0) seabed_[static_cast<std::size_t>(i)].area += half;
+    }
+  }
+}
+
+void StaticProblem::SeabedPressure(const SeabedContact& sc, const Eigen::VectorXd& x, double* p,
+                                   double* pressure) const {
+  const model::Gravity& g = model_->flags.gravity;
+  const model::LimitSet& ls = model_->limits[static_cast<std::size_t>(sc.limit_index)];
+  *p = -g.sign * ls.coordinate - Height(sc.node, x);
+  // dp/dt = −(upward velocity); at rest (statics) 0.
+  const double pdot = moving_ ? g.sign * velocities_[3 * sc.node + g.axis] : 0.0;
+  *pressure = ls.seabed_stiffness * *p + ls.seabed_damping * pdot;
+}
+
+void StaticProblem::AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r) {
+  SeabedAreas();
+  const model::Gravity& g = model_->flags.gravity;
+  const int axis = g.axis;
+  const double up = -g.sign;  // the up direction is `up` times axis `axis`
+  for (const SeabedContact& sc : seabed_) {
+    double p = 0.0, pressure = 0.0;
+    SeabedPressure(sc, x, &p, &pressure);
+    if (!(p > 0.0) || !(pressure > 0.0)) continue;
+    const model::LimitSet& ls = model_->limits[static_cast<std::size_t>(sc.limit_index)];
+    const int n3 = 3 * sc.node;
+    const double normal = pressure * sc.area;
+    (*r)[n3 + axis] += up * normal;
+    drag_damping_[n3 + axis] += ls.seabed_damping * sc.area;
+    if (!(ls.friction > 0.0) || !moving_) continue;
+    // Friction against the velocity along the seabed (the two horizontal components),
+    // saturated-damping regularisation: full μN at and above VFRIC, linear below.
+    double u2 = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      if (j != axis) u2 += velocities_[n3 + j] * velocities_[n3 + j];
+    }
+    const double speed = std::sqrt(u2);
+    if (!(speed > 0.0)) {
+      // At rest: the linear branch's slope only (its force is zero).
+      for (int j = 0; j < 3; ++j) {
+        if (j != axis) drag_damping_[n3 + j] += ls.friction * normal / ls.friction_velocity;
+      }
+      continue;
+    }
+    const double limit = ls.friction * normal;
+    const bool sliding = speed >= ls.friction_velocity;
+    const double force = sliding ? limit : limit * speed / ls.friction_velocity;
+    for (int j = 0; j < 3; ++j) {
+      if (j == axis) continue;
+      const double uj = velocities_[n3 + j];
+      (*r)[n3 + j] -= force * uj / speed;
+      // −∂F_j/∂u_j: linear branch μN/VFRIC; sliding μN/|u|·(1 − û_j²).
+      drag_damping_[n3 + j] +=
+          sliding ? limit / speed * (1.0 - uj * uj / u2) : limit / ls.friction_velocity;
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

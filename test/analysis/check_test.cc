@@ -578,6 +578,37 @@ TEST(CheckTest, AnchorLiftedOffTheBottomIsSkipped) {
   ExpectCheck(r.checks[1], 5000, 84500, 1.0, true, "line");
 }
 
+TEST(CheckTest, AnchorOnAnElasticSeabedIsOnTheBottom) {
+  // Deck B's anchor on an elastic seabed (LIMI KBOT 1e6, our extension) instead of the rigid
+  // limit: X held (statics has no friction), Y free. It rests in the seabed, 4000 N net down on
+  // a contact area DIAM·l0/2 = 0.1 × 50 / 2 = 2.5: p = 4000 / (1e6 × 2.5) = 1.6e-3, a little
+  // less as the line lengthens. It is on the bottom; lifted by the 5000 N deck, it is not.
+  auto elastic = [](double weight, const std::string& top) {
+    std::string d = DeckB(weight, top, "    ANCH,1,1,1,,3000,2\n");
+    const std::string lim = "LIMI;1,0,.001,,3\n";
+    d.replace(d.find(lim), lim.size(), "LIMI;1,0,.001,,1,1e6\n");
+    const std::string node = "1,,0,0,0\n";
+    d.replace(d.find(node), node.size(), "1,,0,0,0,1,0,1\n");
+    return d;
+  };
+  auto c = Load(elastic(12000, "60,80,0"));
+  ASSERT_TRUE(c->built);
+  const model::State s = StateBefore(*c, 1);
+  EXPECT_LT(s.position(model::NodeId{1}).y(), -1.5e-3);
+  EXPECT_GT(s.position(model::NodeId{1}).y(), -1.6e-3);
+  const CheckResult r = RunLast(*c);
+  EXPECT_EQ(Join(r.summary.messages), "");
+  ASSERT_EQ(r.checks.size(), 1u);
+  EXPECT_FALSE(r.checks[0].skipped);
+  EXPECT_NEAR(r.checks[0].capacity, 21000, 1e-9 * 21000);
+  auto lifted = Load(elastic(5000, "0,80,0"));
+  ASSERT_TRUE(lifted->built);
+  const CheckResult rl = RunLast(*lifted);
+  EXPECT_EQ(Join(rl.summary.messages),
+            "ANCHOR NOT ON BOTTOM AT NODE 1; SKIP REQUEST FOR ANCH 1 (CHEK subanalysis, ANCH "
+            "record 1)\n");
+}
+
 TEST(CheckTest, FreeAnchorNodeIsNotOnTheBottom) {
   auto c = Load(DeckA("INVE;1\n", "    ANCH,2,1,1,,3000\n"));
   ASSERT_TRUE(c->built);

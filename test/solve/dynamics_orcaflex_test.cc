@@ -1,9 +1,13 @@
 // Issue 4 acceptance, OrcaFlex chain: the three chain moorings of
 // shared/reference/orcaflex-chain under the fairlead heave A1 (2 m) and A2 (5 m), period 10 s,
-// the seabed a bottom limit, C_N 1.37 and C_T 2.01 about d (user drag model DRAG 1), added
-// mass normal to the line (MassMatrixKind::kLumpedBlock; OrcaFlex's tangential C_A is 0):
-// the maximum and minimum fairlead tensions over OrcaFlex's 20 s within 3 % of OrcaFlex's
-// (met for A1 in all three depths; A2 is printed and only sanity-checked, see below).
+// added mass normal to the line (MassMatrixKind::kLumpedBlock; the reference README's
+// tangential C_A is 0): the maximum and minimum fairlead tensions over OrcaFlex's 20 s within
+// 3 % of OrcaFlex's.
+//  - With the issue's model (the seabed a rigid bottom limit, C_N 1.37 and C_T 2.01 about d,
+//    user drag model DRAG 1): met for A1 at all three depths; A2 is printed and only
+//    sanity-checked (see below).
+//  - With the reference's own model (ReferenceModelWithinThreePercent: the seabed elastic and
+//    frictional, OrcaFlex's chain drag): met for A1 and A2 at all three depths.
 // The fairlead tension is the force the line applies to the fairlead (the reaction at the
 // moved node, its half-segment weight and inertia included, as the static reference test
 // takes it).
@@ -53,10 +57,10 @@ struct Variant {
 };
 
 Extremes RunChain(const ChainCase& c, double amplitude, DynamicMethod method, double dt,
-                  const Variant& var = {}) {
+                  const Variant& var = {}, const orcaflex::ChainModel& model = {}) {
   Extremes out;
   const char* solu = method == DynamicMethod::kDim ? "SOLU,DIM" : "SOLU,RFB,,1e-4,-1e-5,W13,30";
-  std::string text = ChainDeck(c, amplitude, solu, dt, 20.0, 0.1);
+  std::string text = ChainDeck(c, amplitude, solu, dt, 20.0, 0.1, model);
   const char* drag = var.drag != nullptr ? var.drag : std::getenv("A2_DRAG");
   if (drag != nullptr) {  // the study: "CN,CT" in place of 1.37,2.01
     const std::size_t p = text.find("DRAG\n1,1.37,2.01");
@@ -86,7 +90,7 @@ Extremes RunChain(const ChainCase& c, double amplitude, DynamicMethod method, do
   std::optional<Stepper> st = Stepper::Create(cs->model(), &cs->sao(1), o, ctx, &state, &failure);
   EXPECT_TRUE(st) << Join(failure.messages);
   if (!st) return out;
-  const int fair = c.segments + 1;
+  const int fair = (model.segments > 0 ? model.segments : c.segments) + 1;
   out.min_kn = 1e300;
   out.max_kn = -1e300;
   while (state.time < 20.0 - 1e-9) {
@@ -129,14 +133,55 @@ TEST(DynamicsOrcaflex, FairleadTensionExtremesWithinThreePercent) {
           EXPECT_NEAR(e.max_kn / ref_max, 1.0, 0.03) << c.name << " " << motion;
           EXPECT_NEAR(e.min_kn / ref_min, 1.0, 0.03) << c.name << " " << motion;
         } else {
-          // A2 (5 m): not within 3 % yet (the range comes out wider than OrcaFlex's: lower
-          // minimum, higher maximum; the line goes slack near the bottom of the heave and
-          // snaps). Only sanity is asserted: the extremes bracket the static tension.
+          // A2 (5 m) with the issue's model: not within 3 % (the range comes out wider than
+          // OrcaFlex's: lower minimum, higher maximum; the frictionless grounded chain goes
+          // slack near the bottom of the heave and snaps). ReferenceModelWithinThreePercent
+          // meets it with the reference's own seabed and drag. Only sanity is asserted here.
           EXPECT_LT(e.min_kn, ref_min * 1.5) << c.name << " " << motion;
           EXPECT_GT(e.max_kn, ref_max * 0.9) << c.name << " " << motion;
           EXPECT_LT(e.max_kn, ref_max * 1.5) << c.name << " " << motion;
         }
       }
+    }
+  }
+}
+
+// The reference's own model: the seabed elastic and frictional as OrcaFlex's is (LIMI words
+// 6 to 9 with the parameters of MoorDyn's replica of this case, orcaflex::kMoordynSeabed),
+// OrcaFlex's chain drag (orcaflex::kOrcaflexDrag: C_N 1.333, C_T 0.639 about d; the issue's
+// 2.01 is MoorDyn's convention), 2.5 m elements (4 times MoorDyn's segment count), a 30 s
+// run-in (10 s ramp, then 20 s at full amplitude: with the issue's 10 s the window still
+// holds the start transient, 1137.6 kN at t = 0 against a periodic 1106.3 at 10 s and 20 s
+// in WD0050 A1), Δt 0.05 s. Every extreme, A1 and A2 at all three depths, within 3 % of
+// OrcaFlex's. The element length is what the 50 m A2 minimum needs: the chain, grounded part
+// included, goes nearly slack at the bottom of the heave, and that minimum converges slowly
+// (340 / 354 / 366 / 375 / 377 kN at 82 / 123 / 164 / 246 / 328 elements, against OrcaFlex's
+// 368); every other extreme moves by less than 1 % from 5 m elements to 2.5 m.
+TEST(DynamicsOrcaflex, ReferenceModelWithinThreePercent) {
+  std::printf(
+      "\nOrcaFlex chain, the reference's model (elastic frictional seabed, OrcaFlex chain"
+      " drag, 2.5 m elements, 30 s run-in), fairlead tension extremes over 0-20 s (kN)\n");
+  std::printf("%-7s %-3s %9s %9s %9s %9s %7s %7s\n", "case", "mot", "OF min", "min", "OF max",
+              "max", "dmin", "dmax");
+  for (const ChainCase& c : kChainCases) {
+    orcaflex::ChainModel model;
+    model.drag = orcaflex::kOrcaflexDrag;
+    model.seabed = orcaflex::kMoordynSeabed;
+    model.run_in = 30.0;
+    model.segments = static_cast<int>(std::lround(c.length / 2.5));
+    for (const auto& [motion, amplitude] :
+         {std::pair<const char*, double>{"A1", 2.0}, {"A2", 5.0}}) {
+      std::vector<double> t, ref;
+      ASSERT_TRUE(orcaflex::ReadReference(ReferencePath(c, motion), &t, &ref));
+      const double ref_min = *std::min_element(ref.begin(), ref.end());
+      const double ref_max = *std::max_element(ref.begin(), ref.end());
+      const Extremes e = RunChain(c, amplitude, DynamicMethod::kNewmarkIterated, 0.05, {}, model);
+      ASSERT_TRUE(e.ok) << c.name << " " << motion;
+      std::printf("%-7s %-3s %9.1f %9.1f %9.1f %9.1f %+6.2f%% %+6.2f%%\n", c.name, motion, ref_min,
+                  e.min_kn, ref_max, e.max_kn, 100.0 * (e.min_kn / ref_min - 1.0),
+                  100.0 * (e.max_kn / ref_max - 1.0));
+      EXPECT_NEAR(e.max_kn / ref_max, 1.0, 0.03) << c.name << " " << motion;
+      EXPECT_NEAR(e.min_kn / ref_min, 1.0, 0.03) << c.name << " " << motion;
     }
   }
 }

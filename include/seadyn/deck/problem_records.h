@@ -276,6 +276,15 @@ struct LimiRecord {
   double tolerance = 0.0;                ///< TOLIM, word 3: limit tolerance (L)
   double release_factor = 1.001;         ///< RELFAC, word 4: release factor in DYN (default 1.001)
   LimitKind kind = LimitKind::kSurface;  ///< JANCR, word 5
+  /// Our extension (words 6 to 9, bottom limits only; README "Elastic seabed"): KBOT > 0 makes
+  /// the limit an elastic, frictional seabed instead of the manual's rigid limit. A node below
+  /// it by p is pushed up by N = max(0, KBOT·p + CBOT·dp/dt)·a, a the node's contact area (Σ
+  /// over its elements of diameter·l0/2), and its sliding velocity u along the seabed is
+  /// resisted by μ·N·min(|u|/VFRIC, 1) (the saturated-damping friction of MoorDyn's seabed).
+  double seabed_stiffness = 0.0;   ///< KBOT, word 6: F/L³ (pressure per penetration)
+  double seabed_damping = 0.0;     ///< CBOT, word 7: F·T/L³
+  double friction = 0.0;           ///< FRIC, word 8: friction coefficient μ
+  double friction_velocity = 0.0;  ///< VFRIC, word 9: L/T, full friction above it
 };
 
 /// LINE NBC (section 6.11 word 5): constraint codes of the generated nodes.

@@ -17,8 +17,8 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <memory>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -150,7 +150,7 @@ struct ElementSource {
 };
 
 struct Element {
-  double initial_tension = 0.0;     ///< SIG or the TENS value (F), per ISIGO (see builder.cc)
+  double initial_tension = 0.0;  ///< SIG or the TENS value (F), per ISIGO (see builder.cc)
   /// ISIGO 1 and 2: SIG or the TENS value as given, the dummy tension of 6.6 note 2 (F); 0 for
   /// ISIGO 0. (ISIGO 2 computes initial_tension from DSO, so the dummy is kept apart.)
   double dummy_tension = 0.0;
@@ -231,6 +231,13 @@ struct LimitSet {
   double release_factor = 1.001;  ///< RELFAC (DYN only; 1.0 in statics)
   LimitKind kind = LimitKind::kSurface;
   int record_index = 0;
+  /// Our elastic, frictional seabed (LIMI words 6 to 9; deck::LimiRecord): KBOT (F/L³), CBOT
+  /// (F·T/L³), FRIC (μ) and VFRIC (L/T). KBOT = 0: the manual's rigid limit.
+  double seabed_stiffness = 0.0;
+  double seabed_damping = 0.0;
+  double friction = 0.0;
+  double friction_velocity = 0.0;
+  bool elastic() const { return seabed_stiffness > 0.0; }
 };
 
 /// Where a limit location came from.
@@ -355,8 +362,8 @@ struct Model {
   std::vector<StrumString> strum_strings;      ///< STRU input order
   /// The compiled user models (DRAG, TFNU, CURU data sets); never null after building.
   std::shared_ptr<const physics::UserModels> user_models;
-  std::optional<InventoryFactors> inventory;   ///< INVE given (inventory used only then)
-  std::vector<LineCatenary> catenaries;        ///< catenary N at index N - 1
+  std::optional<InventoryFactors> inventory;  ///< INVE given (inventory used only then)
+  std::vector<LineCatenary> catenaries;       ///< catenary N at index N - 1
   InitialState initial_state = InitialState::kEquilibrium;  ///< ISIGO of the first ELEM record
   int slave_count = 0;  ///< NSLAVE: slaves are nodes NN-NSLAVE+1 .. NN
 

@@ -60,6 +60,14 @@
 ///    is released (code 0) when the net vertical force on the node, R's vertical part, pulls
 ///    it off the limit: up for a bottom limit, down for a surface limit (release factor 1.0 in
 ///    statics, 6.10 note 3). The solvers run this as an active-set loop.
+///  - An elastic seabed (LIMI KBOT > 0, our extension; model::LimitSet) is not a constraint:
+///    a node below it by p > 0 gets the force N·up, N = max(0, KBOT·p + CBOT·dp/dt)·a, a its
+///    contact area (Σ over its active elements of DIAM·l0/2, from the current unstretched
+///    lengths), and with FRIC μ > 0 the friction −μ·N·min(|u|/VFRIC, 1)·u/|u| from its velocity
+///    u along the seabed (SetKinematics; none at rest, so none in statics). The tangent gets
+///    KBOT·a on the vertical diagonal of every free node on or below the seabed, drag_damping()
+///    the velocity derivatives (CBOT·a vertically, the friction's diagonal horizontally). At a
+///    constrained component the force is part of what the reaction balances, as any load.
 ///
 /// Not supported in this version (a failed Summary naming the record; the session checks too):
 /// slave nodes and rigid bodies (ships, mooring buoys), SURF, WIND, STEP heading changes
@@ -499,6 +507,19 @@ class StaticProblem {
   std::vector<Prescribed> prescribed_;
   std::vector<int> prescribed_index_;  // 3NN: index into prescribed_, or -1
   std::vector<LimitPoint> limits_;
+  struct SeabedContact {
+    int node = 0;         // 0-based
+    int limit_index = 0;  // into model.limits (an elastic() set)
+    double area = 0.0;    // contact area a (L²), from the last Residual
+  };
+  std::vector<SeabedContact> seabed_;
+  std::vector<int> seabed_of_node_;  // NN: index into seabed_, −1 none
+  void SeabedAreas();
+  void AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r);
+  // The contact state of seabed_[i] at x: penetration p (L, > 0 below), and the normal
+  // pressure per area KBOT·p + CBOT·dp/dt (before the clip at 0).
+  void SeabedPressure(const SeabedContact& sc, const Eigen::VectorXd& x, double* p,
+                      double* pressure) const;
   DofMap dofs_;
   std::vector<bool> free_scratch_;
   std::vector<model::Constraint> saved_fixity_;
