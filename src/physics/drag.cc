@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace seadyn::physics {
@@ -43,6 +44,26 @@ Split SplitVelocity(const Vector3d& v, const Vector3d& n) {
   if (s.normal_speed > 0.0) s.un = s.normal / s.normal_speed;
   if (s.tangential_speed > 0.0) s.ut = s.tangential / s.tangential_speed;
   return s;
+}
+
+/// d g / d V of a line segment along the unit `n` (g = force / (1/2 rho d l)): DragJacobian with
+/// A_n = I − n nᵀ and A_t = n nᵀ, simplified with un ⊥ n and ut = ±n (or zero):
+/// Q(|Vn|, un) A_n = |Vn| (A_n + un unᵀ), Q(|Vt|, ut) A_t = 2 |Vt| n nᵀ, unᵀ A_n = unᵀ,
+/// utᵀ A_t = utᵀ (equal to DragJacobian's product to round-off, far cheaper).
+Matrix3d LineVelocityJacobian(const Split& s, const Vector3d& n, double re_per_speed,
+                              const DragCoefficients& c) {
+  const Matrix3d nnt = n * n.transpose();
+  Matrix3d jac = (c.cn * s.normal_speed) * (Matrix3d::Identity() - nnt + s.un * s.un.transpose()) +
+                 (2.0 * c.ct * s.tangential_speed) * nnt;
+  if (c.dcn_dren != 0.0 || c.dcn_dret != 0.0 || c.dct_dren != 0.0 || c.dct_dret != 0.0) {
+    const Eigen::RowVector3d dren = re_per_speed * s.un.transpose();
+    const Eigen::RowVector3d dret = re_per_speed * s.ut.transpose();
+    const Vector3d qn = s.normal_speed * s.normal;
+    const Vector3d qt = s.tangential_speed * s.tangential;
+    jac +=
+        qn * (c.dcn_dren * dren + c.dcn_dret * dret) + qt * (c.dct_dren * dren + c.dct_dret * dret);
+  }
+  return jac;
 }
 
 /// d(|w| w)/dw = |w| (I + u u^T).
@@ -91,20 +112,7 @@ bool SegmentCore(const Vector3d& n, double l, const Vector3d& v, double d, const
   const double k = 0.5 * fluid.density * d * l;
   const Vector3d g = c.cn * s.normal_speed * s.normal + c.ct * s.tangential_speed * s.tangential;
   out->force = k * g;
-  // d g / d V: DragJacobian with A_n = I − n nᵀ and A_t = n nᵀ, simplified with un ⊥ n and
-  // ut = ±n (or zero): Q(|Vn|, un) A_n = |Vn| (A_n + un unᵀ), Q(|Vt|, ut) A_t = 2 |Vt| n nᵀ,
-  // unᵀ A_n = unᵀ, utᵀ A_t = utᵀ (equal to DragJacobian's product to round-off, far cheaper).
-  const Matrix3d nnt = n * n.transpose();
-  Matrix3d jac = (c.cn * s.normal_speed) * (Matrix3d::Identity() - nnt + s.un * s.un.transpose()) +
-                 (2.0 * c.ct * s.tangential_speed) * nnt;
-  if (c.dcn_dren != 0.0 || c.dcn_dret != 0.0 || c.dct_dren != 0.0 || c.dct_dret != 0.0) {
-    const Eigen::RowVector3d dren = re_per_speed * s.un.transpose();
-    const Eigen::RowVector3d dret = re_per_speed * s.ut.transpose();
-    const Vector3d qn = s.normal_speed * s.normal;
-    const Vector3d qt = s.tangential_speed * s.tangential;
-    jac +=
-        qn * (c.dcn_dren * dren + c.dcn_dret * dret) + qt * (c.dct_dren * dren + c.dct_dret * dret);
-  }
+  const Matrix3d jac = LineVelocityJacobian(s, n, re_per_speed, c);
   out->d_force_d_velocity = k * jac;
   if (g_out != nullptr) *g_out = g;
   if (d_g_d_n != nullptr) {
@@ -306,15 +314,39 @@ bool LineDragForce(const Vector3d& axis, const Vector3d& velocity, double diamet
   return true;
 }
 
+/// What LineDragVelocityJacobian and LineDragAxisDerivative start from: the length, the unit
+/// axis, the velocity split and Re per speed. Empty where LineDrag's drag is zero (no fluid,
+/// zero length or diameter, or no viscosity).
+struct SegmentFrame {
+  double l = 0.0;
+  Vector3d n;
+  Split s;
+  double re_per_speed = 0.0;
+};
+static std::optional<SegmentFrame> FrameOf(const Vector3d& axis, const Vector3d& velocity,
+                                           double diameter, const FluidState& fluid) {
+  const double l = axis.norm();
+  if (!(l > 0.0) || !fluid.valid() || !(diameter > 0.0) || !(fluid.viscosity > 0.0)) return {};
+  const Vector3d n = axis / l;
+  return SegmentFrame{l, n, SplitVelocity(velocity, n), diameter / fluid.viscosity};
+}
+
+Matrix3d LineDragVelocityJacobian(const Vector3d& axis, const Vector3d& velocity, double diameter,
+                                  const FluidState& fluid, const DragCoefficients& c) {
+  // SegmentCore's d_force_d_velocity from the coefficients found, then its symmetric part.
+  const std::optional<SegmentFrame> f = FrameOf(axis, velocity, diameter, fluid);
+  if (!f) return Matrix3d::Zero();
+  const auto& [l, n, s, re_per_speed] = *f;
+  const double k = 0.5 * fluid.density * diameter * l;
+  const Matrix3d jac = LineVelocityJacobian(s, n, re_per_speed, c);
+  return (0.5 * k) * (jac + jac.transpose());
+}
+
 Matrix3d LineDragAxisDerivative(const Vector3d& axis, const Vector3d& velocity, double diameter,
                                 const FluidState& fluid, const DragCoefficients& c) {
-  const double l = axis.norm();
-  if (!(l > 0.0) || !fluid.valid() || !(diameter > 0.0) || !(fluid.viscosity > 0.0)) {
-    return Matrix3d::Zero();
-  }
-  const Vector3d n = axis / l;
-  const Split s = SplitVelocity(velocity, n);
-  const double re_per_speed = diameter / fluid.viscosity;
+  const std::optional<SegmentFrame> f = FrameOf(axis, velocity, diameter, fluid);
+  if (!f) return Matrix3d::Zero();
+  const auto& [l, n, s, re_per_speed] = *f;
   const Vector3d g = c.cn * s.normal_speed * s.normal + c.ct * s.tangential_speed * s.tangential;
   // Vt = (V.n) n: dVt/dn = n V^T + (V.n) I; Vn = V - Vt.
   const Matrix3d a_t = n * velocity.transpose() + velocity.dot(n) * Matrix3d::Identity();

@@ -578,6 +578,7 @@ bool StaticProblem::Setup(const StaticContext& context, const model::State& star
   node_force_scale_ = Eigen::VectorXd::Zero(nn);
   damping_scratch_ = Eigen::VectorXd::Zero(nc);
   drag_damping_ = Eigen::VectorXd::Zero(nc);
+  node_damping_ = Eigen::VectorXd::Zero(nc);
   // Only where drag can act (a FLUI record): the residual needs no such entries otherwise.
   if (!m.fluids.empty()) element_drag_.assign(static_cast<std::size_t>(ne), ElementDrag{});
   load_scale_ = 0.0;
@@ -829,6 +830,45 @@ void StaticProblem::DragStiffnessProduct(const Eigen::VectorXd& dx, Eigen::Vecto
   }
 }
 
+void StaticProblem::AddDampingMatrix(double scale, SparseMatrix* m) const {
+  double* v = m->valuePtr();
+  const int nc = component_count();
+  for (int c = 0; c < nc; ++c) {
+    if (node_damping_[c] != 0.0 && dofs_.is_free(c)) {
+      v[diagonal_slot_[static_cast<std::size_t>(c)]] += scale * node_damping_[c];
+    }
+  }
+  if (element_drag_.size() != elements_.size()) return;  // no fluid: no drag
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    const ElementData& d = elements_[e];
+    const ElementDrag& ed = element_drag_[e];
+    if (!d.active || !ed.valid) continue;
+    const Eigen::Matrix3d ce = (0.25 * ed.factor * scale) *
+                               physics::LineDragVelocityJacobian(ed.axis, ed.velocity, d.diameter,
+                                                                 d.fluid, ed.coefficients);
+    const ElementSlots& s = element_slots_[e];
+    const int a3 = 3 * d.a, b3 = 3 * d.b;
+    int q = 0;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j <= i; ++j, ++q) {
+        if (dofs_.is_free(a3 + i) && dofs_.is_free(a3 + j))
+          v[s.da[static_cast<std::size_t>(q)]] += ce(i, j);
+        if (dofs_.is_free(b3 + i) && dofs_.is_free(b3 + j))
+          v[s.db[static_cast<std::size_t>(q)]] += ce(i, j);
+      }
+    }
+    if (d.a == d.b) continue;
+    const int lo3 = 3 * std::min(d.a, d.b), hi3 = 3 * std::max(d.a, d.b);
+    for (int i = 0; i < 3; ++i) {
+      if (!dofs_.is_free(hi3 + i)) continue;
+      for (int j = 0; j < 3; ++j) {
+        // C's off-diagonal node block is +(factor/4)·J (the drag depends on the mean velocity).
+        if (dofs_.is_free(lo3 + j)) v[s.off[static_cast<std::size_t>(3 * i + j)]] += ce(i, j);
+      }
+    }
+  }
+}
+
 void StaticProblem::SetActive(int element, bool active) {
   if (elements_[static_cast<std::size_t>(element)].active == active) return;
   AddElementGravity(element, -1.0);
@@ -895,6 +935,7 @@ bool StaticProblem::AddDrag(double factor, double flow_factor, const Eigen::Vect
     }
     r->segment<3>(3 * n) += factor * force;
     drag_damping_.segment<3>(3 * n) += factor * dfdv.diagonal();
+    node_damping_.segment<3>(3 * n) += factor * dfdv.diagonal();
   }
   return true;
 }
@@ -959,6 +1000,7 @@ bool StaticProblem::Residual(const LoadFactors& f, const Eigen::VectorXd& x, Eig
     (*r)[l.component] += f.sets[static_cast<std::size_t>(l.set)] * l.value;
   }
   drag_damping_.setZero();
+  node_damping_.setZero();
   for (ElementDrag& d : element_drag_) d.valid = false;
   // DYN (SetKinematics velocities): drag from the node velocities also in still water.
   const bool flow = (flow_index_ >= 0 || flow_override_ || moving_) && !model_->fluids.empty();
@@ -1185,9 +1227,14 @@ void StaticProblem::AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r) {
     const double normal = pressure * sc.area;
     (*r)[n3 + axis] += up * normal;
     drag_damping_[n3 + axis] += ls.seabed_damping * sc.area;
+    node_damping_[n3 + axis] += ls.seabed_damping * sc.area;
     if (!(ls.friction > 0.0) || !moving_) continue;
     // Friction against the velocity along the seabed (the two horizontal components),
-    // saturated-damping regularisation: full μN at and above VFRIC, linear below.
+    // saturated-damping regularisation: full μN at and above VFRIC, linear below. N is the
+    // spring's bearing force KBOT·p·a, not the dashpot's share: with it the friction would
+    // depend on the vertical velocity, a coupling the symmetric effective tangent cannot carry
+    // (with MoorDyn's default KBOT 3e6, CBOT 3e5 the 50 m chain's Newton iteration stalled).
+    const double bearing = ls.seabed_stiffness * p * sc.area;
     double u2 = 0.0;
     for (int j = 0; j < 3; ++j) {
       if (j != axis) u2 += velocities_[n3 + j] * velocities_[n3 + j];
@@ -1196,11 +1243,13 @@ void StaticProblem::AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r) {
     if (!(speed > 0.0)) {
       // At rest: the linear branch's slope only (its force is zero).
       for (int j = 0; j < 3; ++j) {
-        if (j != axis) drag_damping_[n3 + j] += ls.friction * normal / ls.friction_velocity;
+        if (j == axis) continue;
+        drag_damping_[n3 + j] += ls.friction * bearing / ls.friction_velocity;
+        node_damping_[n3 + j] += ls.friction * bearing / ls.friction_velocity;
       }
       continue;
     }
-    const double limit = ls.friction * normal;
+    const double limit = ls.friction * bearing;
     const bool sliding = speed >= ls.friction_velocity;
     const double force = sliding ? limit : limit * speed / ls.friction_velocity;
     for (int j = 0; j < 3; ++j) {
@@ -1208,8 +1257,10 @@ void StaticProblem::AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r) {
       const double uj = velocities_[n3 + j];
       (*r)[n3 + j] -= force * uj / speed;
       // −∂F_j/∂u_j: linear branch μN/VFRIC; sliding μN/|u|·(1 − û_j²).
-      drag_damping_[n3 + j] +=
+      const double dj =
           sliding ? limit / speed * (1.0 - uj * uj / u2) : limit / ls.friction_velocity;
+      drag_damping_[n3 + j] += dj;
+      node_damping_[n3 + j] += dj;
     }
   }
 }

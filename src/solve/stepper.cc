@@ -808,7 +808,6 @@ bool Stepper::Impl::AssembleEffective(double h) {
   for (int c = 0; c < n; ++c) {
     if (!dofs.is_free(c)) ev[diag_slot[c]] = 1.0;
   }
-  const VectorXd& cd = problem->drag_damping();
   const int nn = model->node_count();
   for (int i = 0; i < nn; ++i) {
     const Matrix3d& mb = mass.blocks[static_cast<std::size_t>(i)];
@@ -817,12 +816,12 @@ bool Stepper::Impl::AssembleEffective(double h) {
       for (int c = 0; c <= r; ++c, ++q) {
         const int cr = 3 * i + r, cc = 3 * i + c;
         if (!dofs.is_free(cr) || !dofs.is_free(cc)) continue;
-        double val = mscale * mb(r, c);
-        if (r == c) val += w * cfac * cd[cr];
-        ev[node_slots[i][q]] += val;
+        ev[node_slots[i][q]] += mscale * mb(r, c);
       }
     }
   }
+  // The drag's (and the bodies', the seabed's) damping matrix, its element blocks whole.
+  problem->AddDampingMatrix(w * cfac, &keff);
   if (any_damping) {
     for (int e = 0; e < ne; ++e) {
       const ElementInfo& info = elements[static_cast<std::size_t>(e)];

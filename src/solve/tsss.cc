@@ -183,12 +183,6 @@ class TsssRun {
     velocities_ = Eigen::VectorXd::Zero(nc);
     SparseMatrix k = problem_->MakeTangentMatrix();
     k_.swap(k);
-    diagonal_slot_.assign(static_cast<std::size_t>(nc), -1);
-    for (int c = 0; c < nc; ++c) {
-      for (int p = k_.outerIndexPtr()[c]; p < k_.outerIndexPtr()[c + 1]; ++p) {
-        if (k_.innerIndexPtr()[p] == c) diagonal_slot_[static_cast<std::size_t>(c)] = p;
-      }
-    }
     solver_ = std::make_unique<SparseSolver>();
     solver_->Analyze(k_);
   }
@@ -252,13 +246,8 @@ class TsssRun {
         Message(why);
         return false;
       }
-      // Drag damping C/Δt (the backward-Euler node velocities).
-      const Eigen::VectorXd& c = problem_->drag_damping();
-      double* v = k_.valuePtr();
-      for (int comp : problem_->dofs().free_components()) {
-        const int slot = diagonal_slot_[static_cast<std::size_t>(comp)];
-        if (slot >= 0 && c[comp] > 0.0) v[slot] += c[comp] / h;
-      }
+      // Drag damping C/Δt (the backward-Euler node velocities), its element blocks whole.
+      problem_->AddDampingMatrix(1.0 / h, &k_);
       const FactorResult fr = solver_->Factorize(k_);
       if (fr.ok()) return true;
       Message(DecompositionFailedMessage(fr.component));
@@ -775,7 +764,6 @@ class TsssRun {
   TsssResult result_;
   SparseMatrix k_;
   std::unique_ptr<SparseSolver> solver_;
-  std::vector<int> diagonal_slot_;
   Eigen::VectorXd x_, x_old_, x_old_saved_, r_, rhs_, delta_, velocities_;
   double t_ = 0.0;
   double tmax_ = 0.0;

@@ -193,6 +193,21 @@ void ExpectLineDerivatives(const Vector3d& axis, const Vector3d& v, DragCoeffici
       << "analytic\n"
       << d.d_force_d_velocity << "\nnumeric\n"
       << jv;
+  // The damping matrix's block: the symmetric part of the numeric Jacobian, with its diagonal
+  // (LineDragForce's); the axis derivative from the coefficients found equals LineDrag's.
+  const Matrix3d sym = LineDragVelocityJacobian(axis, v, 0.35, fluid, d.coefficients);
+  EXPECT_LT((sym - sym.transpose()).norm(), 1e-15 * (sym.norm() + 1e-300));
+  EXPECT_LT((sym - 0.5 * (jv + jv.transpose())).norm(), 1e-6 * (jv.norm() + 1e-12))
+      << "symmetric part\n"
+      << sym << "\nnumeric\n"
+      << jv;
+  Vector3d force, diagonal;
+  DragCoefficients found;
+  ASSERT_TRUE(LineDragForce(axis, v, 0.35, fluid, code, model, &force, &diagonal, &found));
+  EXPECT_LT((sym.diagonal() - diagonal).norm(), 1e-12 * (diagonal.norm() + 1e-300));
+  EXPECT_LT(
+      (LineDragAxisDerivative(axis, v, 0.35, fluid, d.coefficients) - d.d_force_d_axis).norm(),
+      1e-12 * (d.d_force_d_axis.norm() + 1e-300));
 }
 
 TEST(DragForces, ElementDerivativesMatchFiniteDifferences) {

@@ -186,6 +186,24 @@ TEST(DynamicsOrcaflex, ReferenceModelWithinThreePercent) {
   }
 }
 
+TEST(DynamicsOrcaflex, MoordynDefaultSeabedRuns) {
+  // MoorDyn's default seabed (kBot 3e6 Pa/m, cBot 3e5 Pa·s/m) with friction on the 50 m A2:
+  // with the dashpot's share in the friction's normal force the Newton iteration stalled 14.4 s
+  // into the run (DIVERGING NONLINEAR ITERATION at every step size); the friction takes the
+  // spring's bearing force only.
+  orcaflex::ChainModel model;
+  model.drag = orcaflex::kOrcaflexDrag;
+  model.seabed = "3e6,3e5,0.5,0.005";
+  model.run_in = 30.0;
+  model.segments = 82;
+  const Extremes e =
+      RunChain(kChainCases[0], 5.0, DynamicMethod::kNewmarkIterated, 0.05, {}, model);
+  ASSERT_TRUE(e.ok);
+  std::printf("WD0050 A2, MoorDyn's default seabed: min %.1f max %.1f kN\n", e.min_kn, e.max_kn);
+  EXPECT_GT(e.min_kn, 0.0);
+  EXPECT_LT(e.max_kn, 1.5 * 1563.7);
+}
+
 TEST(DynamicsOrcaflex, BenchConfigurationIsWithinThreePercent) {
   // The configuration test/bench/dynamics_bench.cc times for the speed target (the
   // iterated Newmark at Δt 0.1 s with HHT α −0.05): A1's fairlead extremes within 3 % too, so

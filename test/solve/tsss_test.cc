@@ -427,26 +427,28 @@ TEST(TsssTest, PaidOutLineInCurrentEndsAtTheStaticSolution) {
 }
 
 TEST(TsssTest, FailedPayoutStepIsUndoneWithItsMitosis) {
-  // The same run with LMITER 14 (KONVRT 8): the step from 20 to 40 s, whose mitosis
-  // PredictPayout performs before the iteration (element 2 at 30 m > AMAXL + 10), does not
-  // converge in 14 iterations, nor do its halves (under drag the TSSS tangent carries only
-  // the diagonal of the drag's velocity Jacobian, C/Δt, which dominates at small steps: README).
-  // Every failed attempt is undone (the Payout's snapshot, the problem and the model before the
-  // mitosis), so the run ends with the state at 20 s as it was: no mitosis, node 3 still the
-  // reserved payout node, element 2 at 20 m, no grown model, no message of a mitosis that did
-  // not happen.
+  // The same run with LMITER 6 (KONVRT 8). The first step (0 to 20 s) converges only at reduced
+  // steps and reaches 20 s. The step from 20 s, whose mitosis PredictPayout performs before the
+  // iteration (element 2 at 30 m > AMAXL + 10), converges neither in 6 iterations nor at any of
+  // its 8 halvings. Every failed attempt is undone (the Payout's snapshot, the problem and the
+  // model before the mitosis). So the run ends with the state at 20 s as it was: no mitosis,
+  // node 3 still the reserved payout node, element 2 at 20 m, no grown model, and no message
+  // of a mitosis that did not happen. (With LMITER 14 this failed before the damping matrix
+  // carried the drag's element blocks whole; now that step converges.)
   auto c = LoadDeck(PayoutLineDeck(true,
                                    "TSSS\nTIME,20,1400\nCURR,1,1,1\nPAYO,3,2,.5,10,5,,,2\n"
-                                   "OUTP,,20\nSOLU,,,1E-10,1E-10,,,,,,,,14,8\n"),
+                                   "OUTP,,20\nSOLU,,,1E-10,1E-10,,,,,,,,6,8\n"),
                     true);
   ASSERT_TRUE(c->built);
   const TsssResult r = RunTsss(*c);
   EXPECT_EQ(r.summary.status, SolveStatus::kFailed);
-  EXPECT_EQ(CountMessages(r.summary.messages, "STEP SIZE REDUCED"), 8);
+  EXPECT_GE(CountMessages(r.summary.messages, "STEP SIZE REDUCED"), 8);
   EXPECT_EQ(CountMessages(r.summary.messages, "MITOSIS"), 0) << JoinLines(r.summary.messages);
   ASSERT_FALSE(r.summary.messages.empty());
-  EXPECT_EQ(r.summary.messages.back(), "DIVERGENCE ON STEP 2 AT T = 20.0781");
-  EXPECT_EQ(r.steps, 1);
+  const std::string last = r.summary.messages.back();
+  EXPECT_EQ(last.rfind("DIVERGENCE ON STEP " + std::to_string(r.steps + 1) + " AT T = 20.000", 0),
+            0u)
+      << last;
   EXPECT_EQ(r.state.time, 20.0);
   EXPECT_FALSE(r.grown_model);
   EXPECT_EQ(ActiveCount(r.state), 2);

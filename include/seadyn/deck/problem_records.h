@@ -280,7 +280,8 @@ struct LimiRecord {
   /// the limit an elastic, frictional seabed instead of the manual's rigid limit. A node below
   /// it by p is pushed up by N = max(0, KBOT·p + CBOT·dp/dt)·a, a the node's contact area (Σ
   /// over its elements of diameter·l0/2), and its sliding velocity u along the seabed is
-  /// resisted by μ·N·min(|u|/VFRIC, 1) (the saturated-damping friction of MoorDyn's seabed).
+  /// resisted by μ·KBOT·p·a·min(|u|/VFRIC, 1) (the saturated-damping friction of MoorDyn's
+  /// seabed, on the spring's bearing force).
   double seabed_stiffness = 0.0;   ///< KBOT, word 6: F/L³ (pressure per penetration)
   double seabed_damping = 0.0;     ///< CBOT, word 7: F·T/L³
   double friction = 0.0;           ///< FRIC, word 8: friction coefficient μ

@@ -151,6 +151,18 @@ Eigen::Matrix3d LineDragAxisDerivative(const Eigen::Vector3d& axis, const Eigen:
                                        double diameter, const FluidState& fluid,
                                        const DragCoefficients& coefficients);
 
+/// The symmetric part of LineDrag's d_force_d_velocity (F T/L) for the same axis, velocity,
+/// diameter and fluid, from the coefficients LineDrag found, without calling the coefficient
+/// model again. Without Reynolds slopes it is d_force_d_velocity itself (symmetric: the normal
+/// part c_n·(|V_n|·(I − n nᵀ) + V_n V_nᵀ/|V_n|), the axial 2 c_t |V_t| n nᵀ); the slopes' cross
+/// terms between the normal and axial directions are not symmetric and are halved into both
+/// entries. Its diagonal is LineDragForce's d_force_d_velocity_diagonal. For the damping
+/// matrix of Newmark's effective tangent and of TSSS. Zero where LineDrag's is zero.
+Eigen::Matrix3d LineDragVelocityJacobian(const Eigen::Vector3d& axis,
+                                         const Eigen::Vector3d& velocity, double diameter,
+                                         const FluidState& fluid,
+                                         const DragCoefficients& coefficients);
+
 /// Drag on a segment of fixed length `length` along the unit (or zero) direction `direction`:
 /// the in-line cylindrical body (shape kCylinder) of diameter DBU and length BLEN.
 /// d_force_d_axis is left zero.

@@ -63,11 +63,12 @@
 ///  - An elastic seabed (LIMI KBOT > 0, our extension; model::LimitSet) is not a constraint:
 ///    a node below it by p > 0 gets the force N·up, N = max(0, KBOT·p + CBOT·dp/dt)·a, a its
 ///    contact area (Σ over its active elements of DIAM·l0/2, from the current unstretched
-///    lengths), and with FRIC μ > 0 the friction −μ·N·min(|u|/VFRIC, 1)·u/|u| from its velocity
-///    u along the seabed (SetKinematics; none at rest, so none in statics). The tangent gets
-///    KBOT·a on the vertical diagonal of every free node on or below the seabed, drag_damping()
-///    the velocity derivatives (CBOT·a vertically, the friction's diagonal horizontally). At a
-///    constrained component the force is part of what the reaction balances, as any load.
+///    lengths), and with FRIC μ > 0 the friction −μ·N_b·min(|u|/VFRIC, 1)·u/|u| (N_b = KBOT·p·a,
+///    the spring's bearing force: the dashpot's share is left out) from its velocity u along the
+///    seabed (SetKinematics; none at rest, so none in statics). The tangent gets KBOT·a on the
+///    vertical diagonal of every free node on or below the seabed, drag_damping() the velocity
+///    derivatives (CBOT·a vertically, the friction's diagonal horizontally). At a constrained
+///    component the force is part of what the reaction balances, as any load.
 ///
 /// Not supported in this version (a failed Summary naming the record; the session checks too):
 /// slave nodes and rigid bodies (ships, mooring buoys), SURF, WIND, STEP heading changes
@@ -297,6 +298,13 @@ class StaticProblem {
   /// its drag, V = U − (v_a + v_b)/2), a body factor·diag(∂F/∂V). For Newmark's effective
   /// tangent (DYN) and MODE.
   const Eigen::VectorXd& drag_damping() const { return drag_damping_; }
+  /// Adds `scale` times the damping matrix C = −∂(forces)/∂(node velocities) of the last
+  /// Residual to `m` (a matrix of MakeTangentMatrix's pattern), at the entries whose two
+  /// components are free (the constrained rows keep their identity): each element's drag block
+  /// (factor/4)·J in its four node blocks, J = physics::LineDragVelocityJacobian (symmetric),
+  /// and the bodies' and the elastic seabed's diagonals. Its diagonal is drag_damping(). For
+  /// Newmark's effective tangent (scale γ/(βh)) and TSSS (1/Δt). No allocation.
+  void AddDampingMatrix(double scale, SparseMatrix* m) const;
 
   /// Payout without rebuilding: the unstretched length l0 (L, > 0) of element `element`
   /// (0-based), in the residual, tangent and gravity loads (weight w·l0) from now on.
@@ -513,6 +521,7 @@ class StaticProblem {
     double area = 0.0;    // contact area a (L²), from the last Residual
   };
   std::vector<SeabedContact> seabed_;
+  Eigen::VectorXd node_damping_;     // 3NN: the bodies' and the seabed's share of drag_damping_
   std::vector<int> seabed_of_node_;  // NN: index into seabed_, −1 none
   void SeabedAreas();
   void AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r);
