@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -184,6 +185,25 @@ TEST(DynamicsOrcaflex, ReferenceModelWithinThreePercent) {
       EXPECT_NEAR(e.min_kn / ref_min, 1.0, 0.03) << c.name << " " << motion;
     }
   }
+}
+
+TEST(DynamicsOrcaflex, ShippedSeabedDeckIsTheReferenceModel) {
+  // config/decks/orcaflex_chain_seabed.sdn is WD0050 A2 of ReferenceModelWithinThreePercent
+  // (outputs every 0.5 s) with a comment block: the same deck, record for record.
+  std::ifstream in(std::string(SEADYN_SOURCE_DIR) + "/config/decks/orcaflex_chain_seabed.sdn");
+  ASSERT_TRUE(in);
+  std::string shipped, line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] == '*') continue;
+    shipped += line + "\n";
+  }
+  const ChainCase& c = kChainCases[0];
+  orcaflex::ChainModel model;
+  model.drag = orcaflex::kOrcaflexDrag;
+  model.seabed = orcaflex::kMoordynSeabed;
+  model.run_in = 30.0;
+  model.segments = static_cast<int>(std::lround(c.length / 2.5));
+  EXPECT_EQ(shipped, ChainDeck(c, 5.0, "SOLU,RFB,,1e-4,-1e-5,W13,30", 0.05, 20.0, 0.5, model));
 }
 
 TEST(DynamicsOrcaflex, MoordynDefaultSeabedRuns) {
