@@ -57,6 +57,7 @@ tension_max: 5000.0      # N
 line_width: 0.05         # m
 body_scale: 1.0          # multiplies the bodies' diameters (BODY records) for their spheres
 min_body_diameter: 0.2   # m: a smaller body is drawn this big
+show_seabed: true        # draw the deck's bottom limits (rigid or elastic seabed) under the cable
 
 # --- services on demand (their own callback queue: stepping never waits for them)
 # run_static (seadyn/RunStatic), load_deck (seadyn/LoadDeck), reset (std_srvs/Trigger),

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace seadyn::rosnode {
 namespace {
@@ -102,6 +103,58 @@ std_msgs::ColorRGBA TensionColour(double tension, double lo, double hi) {
   return c;
 }
 
+namespace {
+
+/// BuildMarkers' seabed boxes (see outputs.h).
+void AddSeabedMarkers(const model::Model& m, const model::State& s, const FrameMap& frames,
+                      const std::string& world_frame, const MarkerOptions& options,
+                      visualization_msgs::MarkerArray* out) {
+  const model::Gravity& g = m.flags.gravity;
+  if (!g.active() || m.node_count() == 0) return;
+  // The cable's extent in the world (m), every node.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (int i = 0; i < m.node_count(); ++i) {
+    const Eigen::Vector3d w = frames.PointToWorld(s.positions.segment<3>(3 * i));
+    lo = lo.cwiseMin(w);
+    hi = hi.cwiseMax(w);
+  }
+  for (std::size_t k = 0; k < m.limits.size(); ++k) {
+    const model::LimitSet& ls = m.limits[k];
+    if (ls.kind == model::LimitKind::kSurface) continue;
+    bool used = false;
+    for (const model::LimitLocation& l : m.limit_locations) {
+      used = used || l.limit_index == static_cast<int>(k);
+    }
+    if (!used) continue;
+    // The limit's height in the world: a deck point at the limit's vertical coordinate.
+    Eigen::Vector3d deck = Eigen::Vector3d::Zero();
+    deck[g.axis] = ls.coordinate;
+    const double top = frames.PointToWorld(deck).z();  // REP 103: the deck's vertical is z
+    const double margin = std::max(5.0, 0.2 * std::max(hi.x() - lo.x(), hi.y() - lo.y()));
+    visualization_msgs::Marker box;
+    box.header.frame_id = world_frame;
+    box.ns = options.ns + "_seabed";
+    box.id = 2000 + static_cast<int>(k);
+    box.type = visualization_msgs::Marker::CUBE;
+    box.action = visualization_msgs::Marker::ADD;
+    box.pose.orientation.w = 1.0;
+    box.scale.x = hi.x() - lo.x() + 2.0 * margin;
+    box.scale.y = hi.y() - lo.y() + 2.0 * margin;
+    box.scale.z = 0.02;
+    box.pose.position.x = 0.5 * (lo.x() + hi.x());
+    box.pose.position.y = 0.5 * (lo.y() + hi.y());
+    box.pose.position.z = top - 0.5 * box.scale.z;
+    box.color.r = ls.elastic() ? 0.72f : 0.86f;
+    box.color.g = ls.elastic() ? 0.62f : 0.76f;
+    box.color.b = ls.elastic() ? 0.42f : 0.52f;
+    box.color.a = 1.0f;
+    out->markers.push_back(box);
+  }
+}
+
+}  // namespace
+
 bool BuildMarkers(const model::Model& m, const model::State& s, const FrameMap& frames,
                   const std::string& world_frame, const MarkerOptions& options,
                   bool topology_changed, visualization_msgs::MarkerArray* out) {
@@ -176,6 +229,7 @@ bool BuildMarkers(const model::Model& m, const model::State& s, const FrameMap& 
     sphere.color.a = 1.0f;
     out->markers.push_back(sphere);
   }
+  if (options.seabed) AddSeabedMarkers(m, s, frames, world_frame, options, out);
   return true;
 }
 
@@ -209,6 +263,7 @@ bool BuildModeMarkers(const model::Model& m, const model::State& s, const FrameM
   del.action = visualization_msgs::Marker::DELETEALL;
   result.markers.push_back(del);
   MarkerOptions o = options;
+  o.seabed = false;  // the live markers draw it
   o.ns = "equilibrium";
   if (!BuildMarkers(m, s, frames, world_frame, o, false, &part)) return false;
   paint(&part, 0.6f, 0.6f, 0.6f);

@@ -149,6 +149,7 @@ bool LoadNodeOptions(::ros::NodeHandle& pnh, NodeOptions* o, std::string* why) {
   pnh.param("line_width", o->markers.line_width, 0.05);
   pnh.param("body_scale", o->markers.body_scale, 1.0);
   pnh.param("min_body_diameter", o->markers.min_body_diameter, 0.2);
+  pnh.param("show_seabed", o->markers.seabed, true);
   if (pnh.hasParam("current_profile")) {
     if (!GetDoubles(pnh, "current_profile", &values)) {
       if (why) *why = "~current_profile must be a list of numbers (depth, factor pairs)";

@@ -109,6 +109,45 @@ TEST(RosOutputs, MarkersStripBodyAndDeleteAll) {
   EXPECT_EQ(a.markers[0].points.size(), 2u);
 }
 
+TEST(RosOutputs, SeabedBoxUnderTheCableAtTheBottomLimit) {
+  // Deck Y is down (the fixture's gravity): a bottom limit at Y = 50 in is 1.27 m below the
+  // world origin. The cable spans 0 to 200 in (5.08 m) along world X, at y = 0.
+  Fixture f;
+  f.m.flags.gravity.axis = 1;
+  f.m.flags.gravity.sign = 1;
+  model::LimitSet surface, bottom;
+  surface.kind = model::LimitKind::kSurface;
+  bottom.kind = model::LimitKind::kBottom;
+  bottom.coordinate = 50.0;
+  f.m.limits = {surface, bottom};
+  model::LimitLocation at_surface, on_bottom;
+  at_surface.node = model::NodeId{1};
+  at_surface.limit_index = 0;
+  on_bottom.node = model::NodeId{3};
+  on_bottom.limit_index = 1;
+  f.m.limit_locations = {at_surface, on_bottom};
+  visualization_msgs::MarkerArray a;
+  MarkerOptions o;
+  ASSERT_TRUE(BuildMarkers(f.m, f.s, f.frames, "world", o, false, &a));
+  ASSERT_EQ(a.markers.size(), 3u);  // strip, sphere, one box (the surface limit draws none)
+  const visualization_msgs::Marker& box = a.markers[2];
+  EXPECT_EQ(box.type, visualization_msgs::Marker::CUBE);
+  EXPECT_EQ(box.ns, "seadyn_seabed");
+  EXPECT_EQ(box.id, 2001);
+  EXPECT_NEAR(box.pose.position.z + 0.5 * box.scale.z, -1.27, 1e-12);  // its top on the limit
+  EXPECT_NEAR(box.pose.position.x, 2.54, 1e-12);
+  EXPECT_NEAR(box.scale.x, 5.08 + 2 * 5.0, 1e-12);  // the 5 m minimum margin each side
+  EXPECT_NEAR(box.scale.y, 2 * 5.0, 1e-12);
+  EXPECT_LT(box.color.b, box.color.r);  // sand
+  const float rigid_red = box.color.r;
+  f.m.limits[1].seabed_stiffness = 1e5;  // elastic: darker sand
+  ASSERT_TRUE(BuildMarkers(f.m, f.s, f.frames, "world", o, false, &a));
+  EXPECT_LT(a.markers[2].color.r, rigid_red);
+  o.seabed = false;
+  ASSERT_TRUE(BuildMarkers(f.m, f.s, f.frames, "world", o, false, &a));
+  EXPECT_EQ(a.markers.size(), 2u);
+}
+
 TEST(RosOutputs, ModeShapeMarkersOneNamespacePerMode) {
   Fixture f;
   visualization_msgs::MarkerArray a;

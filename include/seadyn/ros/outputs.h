@@ -54,12 +54,19 @@ struct MarkerOptions {
   double line_width = 0.05;        ///< m
   double body_scale = 1.0;         ///< multiplies the bodies' diameters (m)
   double min_body_diameter = 0.2;  ///< m: small bodies are drawn at least this big
+  /// Draw each bottom limit set (LIMI JANCR 1 or 3, rigid or an elastic seabed) that has a
+  /// node: a flat box at its height under the cable (namespace `ns` + "_seabed").
+  bool seabed = true;
 };
 
 /// The cable as one LINE_STRIP per chain of elements (id 0.., per-vertex colours by tension:
 /// each vertex the mean of the tensions of the strip's elements meeting there), inactive
-/// elements left out, a SPHERE per body location (id 1000 + index). `topology_changed`: the
-/// array starts with a DELETEALL marker (so a strip that disappeared does not linger).
+/// elements left out, a SPHERE per body location (id 1000 + index), and with options.seabed a
+/// CUBE per bottom limit set with a node (id 2000 + set index, namespace ns + "_seabed"): 2 cm
+/// thick, its top at the limit's height, under the cable's horizontal extent with a margin of
+/// 20 % of it (at least 5 m) on each side; sand-coloured (darker for an elastic seabed),
+/// opaque (rviz's software rendering draws a translucent box black). `topology_changed`: the array
+/// starts with a DELETEALL marker (so a strip that disappeared does not linger).
 bool BuildMarkers(const model::Model& m, const model::State& s, const FrameMap& frames,
                   const std::string& world_frame, const MarkerOptions& options,
                   bool topology_changed, visualization_msgs::MarkerArray* out);
