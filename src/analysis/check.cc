@@ -158,8 +158,10 @@ bool OnElasticSeabed(const model::Model& model, const model::State& state, int n
     if (l.node.number != node) continue;
     const model::LimitSet& ls = model.limits[static_cast<std::size_t>(l.limit_index)];
     if (!ls.elastic()) continue;
-    const double height = -g.sign * state.positions[3 * (node - 1) + g.axis];
-    if (height <= -g.sign * ls.coordinate + ls.tolerance) return true;
+    // Heights (up): the node's, and the limit's (its vertical coordinate CORDLM).
+    if (g.Height(state.position(model::NodeId{node})) <= -g.sign * ls.coordinate + ls.tolerance) {
+      return true;
+    }
   }
   return false;
 }

@@ -119,6 +119,7 @@ void AddSeabedMarkers(const model::Model& m, const model::State& s, const FrameM
     lo = lo.cwiseMin(w);
     hi = hi.cwiseMax(w);
   }
+  const double margin = std::max(5.0, 0.2 * std::max(hi.x() - lo.x(), hi.y() - lo.y()));
   for (std::size_t k = 0; k < m.limits.size(); ++k) {
     const model::LimitSet& ls = m.limits[k];
     if (ls.kind == model::LimitKind::kSurface) continue;
@@ -131,7 +132,6 @@ void AddSeabedMarkers(const model::Model& m, const model::State& s, const FrameM
     Eigen::Vector3d deck = Eigen::Vector3d::Zero();
     deck[g.axis] = ls.coordinate;
     const double top = frames.PointToWorld(deck).z();  // REP 103: the deck's vertical is z
-    const double margin = std::max(5.0, 0.2 * std::max(hi.x() - lo.x(), hi.y() - lo.y()));
     visualization_msgs::Marker box;
     box.header.frame_id = world_frame;
     box.ns = options.ns + "_seabed";

@@ -830,6 +830,33 @@ void StaticProblem::DragStiffnessProduct(const Eigen::VectorXd& dx, Eigen::Vecto
   }
 }
 
+void StaticProblem::ScatterElementBlock(int e, const Eigen::Matrix3d& block, double off_sign,
+                                        double* v) const {
+  const ElementData& d = elements_[static_cast<std::size_t>(e)];
+  const ElementSlots& s = element_slots_[static_cast<std::size_t>(e)];
+  const std::vector<bool>& free = free_scratch_;
+  const auto is_free = [&](int c) { return free[static_cast<std::size_t>(c)]; };
+  const int a3 = 3 * d.a;
+  const int b3 = 3 * d.b;
+  int q = 0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j <= i; ++j, ++q) {
+      if (is_free(a3 + i) && is_free(a3 + j)) v[s.da[static_cast<std::size_t>(q)]] += block(i, j);
+      if (is_free(b3 + i) && is_free(b3 + j)) v[s.db[static_cast<std::size_t>(q)]] += block(i, j);
+    }
+  }
+  if (d.a == d.b) return;
+  const int lo3 = 3 * std::min(d.a, d.b);
+  const int hi3 = 3 * std::max(d.a, d.b);
+  for (int i = 0; i < 3; ++i) {
+    if (!is_free(hi3 + i)) continue;
+    for (int j = 0; j < 3; ++j) {
+      // Entry (hi i, lo j) of the off-diagonal node block off_sign·block (block symmetric).
+      if (is_free(lo3 + j)) v[s.off[static_cast<std::size_t>(3 * i + j)]] += off_sign * block(i, j);
+    }
+  }
+}
+
 void StaticProblem::AddDampingMatrix(double scale, SparseMatrix* m) const {
   double* v = m->valuePtr();
   const int nc = component_count();
@@ -846,26 +873,8 @@ void StaticProblem::AddDampingMatrix(double scale, SparseMatrix* m) const {
     const Eigen::Matrix3d ce = (0.25 * ed.factor * scale) *
                                physics::LineDragVelocityJacobian(ed.axis, ed.velocity, d.diameter,
                                                                  d.fluid, ed.coefficients);
-    const ElementSlots& s = element_slots_[e];
-    const int a3 = 3 * d.a, b3 = 3 * d.b;
-    int q = 0;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j <= i; ++j, ++q) {
-        if (dofs_.is_free(a3 + i) && dofs_.is_free(a3 + j))
-          v[s.da[static_cast<std::size_t>(q)]] += ce(i, j);
-        if (dofs_.is_free(b3 + i) && dofs_.is_free(b3 + j))
-          v[s.db[static_cast<std::size_t>(q)]] += ce(i, j);
-      }
-    }
-    if (d.a == d.b) continue;
-    const int lo3 = 3 * std::min(d.a, d.b), hi3 = 3 * std::max(d.a, d.b);
-    for (int i = 0; i < 3; ++i) {
-      if (!dofs_.is_free(hi3 + i)) continue;
-      for (int j = 0; j < 3; ++j) {
-        // C's off-diagonal node block is +(factor/4)·J (the drag depends on the mean velocity).
-        if (dofs_.is_free(lo3 + j)) v[s.off[static_cast<std::size_t>(3 * i + j)]] += ce(i, j);
-      }
-    }
+    // C's off-diagonal node block is +(factor/4)·J (the drag depends on the mean velocity).
+    ScatterElementBlock(static_cast<int>(e), ce, 1.0, v);
   }
 }
 
@@ -934,7 +943,6 @@ bool StaticProblem::AddDrag(double factor, double flow_factor, const Eigen::Vect
       return false;
     }
     r->segment<3>(3 * n) += factor * force;
-    drag_damping_.segment<3>(3 * n) += factor * dfdv.diagonal();
     node_damping_.segment<3>(3 * n) += factor * dfdv.diagonal();
   }
   return true;
@@ -1011,6 +1019,7 @@ bool StaticProblem::Residual(const LoadFactors& f, const Eigen::VectorXd& x, Eig
     }
   }
   if (!seabed_.empty()) AddSeabed(x, r);
+  drag_damping_ += node_damping_;  // the bodies' and the seabed's diagonal
   node_force_scale_.setZero();
   ElementResult er;
   for (int e = 0; e < element_count(); ++e) {
@@ -1073,34 +1082,12 @@ bool StaticProblem::Tangent(double /*load_factor*/, const Eigen::VectorXd& x,
         }
       }
     }
-    const ElementSlots& s = element_slots_[static_cast<std::size_t>(e)];
-    const int a3 = 3 * d.a;
-    const int b3 = 3 * d.b;
-    int q = 0;
-    for (int i = 0; i < 3; ++i) {
-      damping_scratch_[a3 + i] += ke(i, i);
-      damping_scratch_[b3 + i] += ke(i, i);
-      for (int j = 0; j <= i; ++j, ++q) {
-        const double kij = ke(i, j);
-        if (free[static_cast<std::size_t>(a3 + i)] && free[static_cast<std::size_t>(a3 + j)]) {
-          v[s.da[static_cast<std::size_t>(q)]] += kij;
-        }
-        if (free[static_cast<std::size_t>(b3 + i)] && free[static_cast<std::size_t>(b3 + j)]) {
-          v[s.db[static_cast<std::size_t>(q)]] += kij;
-        }
-      }
+    for (int q = 0; q < 3; ++q) {
+      damping_scratch_[3 * d.a + q] += ke(q, q);
+      damping_scratch_[3 * d.b + q] += ke(q, q);
     }
-    if (d.a == d.b) continue;
-    const int lo3 = 3 * std::min(d.a, d.b);
-    const int hi3 = 3 * std::max(d.a, d.b);
-    for (int i = 0; i < 3; ++i) {
-      if (!free[static_cast<std::size_t>(hi3 + i)]) continue;
-      for (int j = 0; j < 3; ++j) {
-        if (!free[static_cast<std::size_t>(lo3 + j)]) continue;
-        // K_e's off-diagonal block is −k (k symmetric): entry (hi i, lo j) = −k(i, j).
-        v[s.off[static_cast<std::size_t>(3 * i + j)]] -= ke(i, j);
-      }
-    }
+    // K_e's off-diagonal block is −k (k symmetric).
+    ScatterElementBlock(e, ke, -1.0, v);
   }
   const int nc = component_count();
   if (!seabed_.empty()) {
@@ -1226,7 +1213,6 @@ void StaticProblem::AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r) {
     const int n3 = 3 * sc.node;
     const double normal = pressure * sc.area;
     (*r)[n3 + axis] += up * normal;
-    drag_damping_[n3 + axis] += ls.seabed_damping * sc.area;
     node_damping_[n3 + axis] += ls.seabed_damping * sc.area;
     if (!(ls.friction > 0.0) || !moving_) continue;
     // Friction against the velocity along the seabed (the two horizontal components),
@@ -1234,33 +1220,25 @@ void StaticProblem::AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r) {
     // spring's bearing force KBOT·p·a, not the dashpot's share: with it the friction would
     // depend on the vertical velocity, a coupling the symmetric effective tangent cannot carry
     // (with MoorDyn's default KBOT 3e6, CBOT 3e5 the 50 m chain's Newton iteration stalled).
-    const double bearing = ls.seabed_stiffness * p * sc.area;
+    const double limit = ls.friction * ls.seabed_stiffness * p * sc.area;
     double u2 = 0.0;
     for (int j = 0; j < 3; ++j) {
       if (j != axis) u2 += velocities_[n3 + j] * velocities_[n3 + j];
     }
     const double speed = std::sqrt(u2);
-    if (!(speed > 0.0)) {
-      // At rest: the linear branch's slope only (its force is zero).
-      for (int j = 0; j < 3; ++j) {
-        if (j == axis) continue;
-        drag_damping_[n3 + j] += ls.friction * bearing / ls.friction_velocity;
-        node_damping_[n3 + j] += ls.friction * bearing / ls.friction_velocity;
-      }
-      continue;
-    }
-    const double limit = ls.friction * bearing;
     const bool sliding = speed >= ls.friction_velocity;
-    const double force = sliding ? limit : limit * speed / ls.friction_velocity;
     for (int j = 0; j < 3; ++j) {
       if (j == axis) continue;
       const double uj = velocities_[n3 + j];
-      (*r)[n3 + j] -= force * uj / speed;
-      // −∂F_j/∂u_j: linear branch μN/VFRIC; sliding μN/|u|·(1 − û_j²).
-      const double dj =
-          sliding ? limit / speed * (1.0 - uj * uj / u2) : limit / ls.friction_velocity;
-      drag_damping_[n3 + j] += dj;
-      node_damping_[n3 + j] += dj;
+      if (sliding) {
+        // F = −μN·u/|u|; −∂F_j/∂u_j = μN/|u|·(1 − û_j²).
+        (*r)[n3 + j] -= limit * uj / speed;
+        node_damping_[n3 + j] += limit / speed * (1.0 - uj * uj / u2);
+      } else {
+        // F = −μN·u/VFRIC (also at rest, where it is zero).
+        (*r)[n3 + j] -= limit * uj / ls.friction_velocity;
+        node_damping_[n3 + j] += limit / ls.friction_velocity;
+      }
     }
   }
 }

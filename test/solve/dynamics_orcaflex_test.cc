@@ -158,6 +158,16 @@ TEST(DynamicsOrcaflex, FairleadTensionExtremesWithinThreePercent) {
 // included, goes nearly slack at the bottom of the heave, and that minimum converges slowly
 // (340 / 354 / 366 / 375 / 377 kN at 82 / 123 / 164 / 246 / 328 elements, against OrcaFlex's
 // 368); every other extreme moves by less than 1 % from 5 m elements to 2.5 m.
+/// The reference's model (above) of case `c`: 2.5 m elements.
+orcaflex::ChainModel ReferenceModel(const ChainCase& c) {
+  orcaflex::ChainModel model;
+  model.drag = orcaflex::kOrcaflexDrag;
+  model.seabed = orcaflex::kMoordynSeabed;
+  model.run_in = 30.0;
+  model.segments = static_cast<int>(std::lround(c.length / 2.5));
+  return model;
+}
+
 TEST(DynamicsOrcaflex, ReferenceModelWithinThreePercent) {
   std::printf(
       "\nOrcaFlex chain, the reference's model (elastic frictional seabed, OrcaFlex chain"
@@ -165,11 +175,7 @@ TEST(DynamicsOrcaflex, ReferenceModelWithinThreePercent) {
   std::printf("%-7s %-3s %9s %9s %9s %9s %7s %7s\n", "case", "mot", "OF min", "min", "OF max",
               "max", "dmin", "dmax");
   for (const ChainCase& c : kChainCases) {
-    orcaflex::ChainModel model;
-    model.drag = orcaflex::kOrcaflexDrag;
-    model.seabed = orcaflex::kMoordynSeabed;
-    model.run_in = 30.0;
-    model.segments = static_cast<int>(std::lround(c.length / 2.5));
+    const orcaflex::ChainModel model = ReferenceModel(c);
     for (const auto& [motion, amplitude] :
          {std::pair<const char*, double>{"A1", 2.0}, {"A2", 5.0}}) {
       std::vector<double> t, ref;
@@ -198,12 +204,8 @@ TEST(DynamicsOrcaflex, ShippedSeabedDeckIsTheReferenceModel) {
     shipped += line + "\n";
   }
   const ChainCase& c = kChainCases[0];
-  orcaflex::ChainModel model;
-  model.drag = orcaflex::kOrcaflexDrag;
-  model.seabed = orcaflex::kMoordynSeabed;
-  model.run_in = 30.0;
-  model.segments = static_cast<int>(std::lround(c.length / 2.5));
-  EXPECT_EQ(shipped, ChainDeck(c, 5.0, "SOLU,RFB,,1e-4,-1e-5,W13,30", 0.05, 20.0, 0.5, model));
+  EXPECT_EQ(shipped,
+            ChainDeck(c, 5.0, "SOLU,RFB,,1e-4,-1e-5,W13,30", 0.05, 20.0, 0.5, ReferenceModel(c)));
 }
 
 TEST(DynamicsOrcaflex, MoordynDefaultSeabedRuns) {
@@ -211,10 +213,8 @@ TEST(DynamicsOrcaflex, MoordynDefaultSeabedRuns) {
   // with the dashpot's share in the friction's normal force the Newton iteration stalled 14.4 s
   // into the run (DIVERGING NONLINEAR ITERATION at every step size); the friction takes the
   // spring's bearing force only.
-  orcaflex::ChainModel model;
-  model.drag = orcaflex::kOrcaflexDrag;
+  orcaflex::ChainModel model = ReferenceModel(kChainCases[0]);
   model.seabed = "3e6,3e5,0.5,0.005";
-  model.run_in = 30.0;
   model.segments = 82;
   const Extremes e =
       RunChain(kChainCases[0], 5.0, DynamicMethod::kNewmarkIterated, 0.05, {}, model);

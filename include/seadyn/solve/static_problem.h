@@ -524,6 +524,10 @@ class StaticProblem {
   Eigen::VectorXd node_damping_;     // 3NN: the bodies' and the seabed's share of drag_damping_
   std::vector<int> seabed_of_node_;  // NN: index into seabed_, −1 none
   void SeabedAreas();
+  // Adds a symmetric 3×3 `block` of element e to the matrix values `v` (the tangent's
+  // pattern) at its free components: to both end nodes' diagonal blocks, and off_sign·block
+  // to the off-diagonal node block.
+  void ScatterElementBlock(int e, const Eigen::Matrix3d& block, double off_sign, double* v) const;
   void AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r);
   // The contact state of seabed_[i] at x: penetration p (L, > 0 below), and the normal
   // pressure per area KBOT·p + CBOT·dp/dt (before the clip at 0).
