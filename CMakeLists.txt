@@ -151,6 +151,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/run/plot_test.cc
   test/run/progress_test.cc
   test/run/session_dynamic_test.cc
+  test/run/golden_test.cc
 )
 set(SEADYN_TEST_DEFINES
   SEADYN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
