@@ -44,6 +44,9 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # seadyn_core: deck -> model -> physics and solvers -> results. Eigen and the standard library.
 set(SEADYN_CORE_SOURCES
+  src/common/large_memory.cc
+  src/common/text.cc
+  src/common/user_expression.cc
   src/deck/diagnostics.cc
   src/deck/keywords.cc
   src/deck/record_reader.cc
@@ -57,12 +60,13 @@ set(SEADYN_CORE_SOURCES
   src/physics/material_law.cc
   src/physics/catenary.cc
   src/physics/line_element.cc
-  src/physics/environment.cc
   src/physics/drag.cc
   src/physics/time_function.cc
   src/physics/user_models.cc
   src/deck/user_records.cc
   src/model/model.cc
+  src/model/environment.cc
+  src/model/user_model_builder.cc
   src/model/builder.cc
   src/solve/static_problem.cc
   src/solve/sparse_solver.cc
@@ -112,12 +116,12 @@ set(SEADYN_CORE_TEST_SOURCES
   test/physics/material_law_test.cc
   test/physics/catenary_test.cc
   test/physics/line_element_test.cc
-  test/physics/environment_test.cc
   test/physics/drag_test.cc
   test/physics/time_function_test.cc
   test/physics/user_models_test.cc
   test/deck/user_records_test.cc
   test/model/builder_test.cc
+  test/model/environment_test.cc
   test/solve/static_problem_test.cc
   test/solve/sparse_solver_test.cc
   test/solve/static_solver_test.cc
@@ -152,6 +156,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/run/progress_test.cc
   test/run/session_dynamic_test.cc
   test/run/golden_test.cc
+  test/layering_test.cc
 )
 set(SEADYN_TEST_DEFINES
   SEADYN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "seadyn/deck/record_reader.h"
-#include "seadyn/physics/environment.h"
+#include "seadyn/model/environment.h"
 #include "seadyn/physics/line_element.h"
 
 namespace seadyn::analysis {
@@ -94,7 +94,7 @@ bool EndForce(const model::Model& model, const model::State& state, const Attach
     const model::Material& m = model.material_of(el);
     const physics::CatenaryResponse c = physics::CatenaryElement(
         x1, x2, state.unstretched_lengths[a.element],
-        physics::LineWeightPerLength(model, m, el.fluid_index), m.law, model.flags.gravity.up());
+        model::LineWeightPerLength(model, m, el.fluid_index), m.law, model.flags.gravity.up());
     if (c.status != physics::CatenaryStatus::kSolved) {
       *why = physics::CatenaryMessage(c.status, a.element + 1);
       return false;

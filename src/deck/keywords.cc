@@ -5,12 +5,6 @@
 
 namespace seadyn::deck {
 
-std::string Upper(std::string_view word) {
-  std::string s(word);
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
 bool MatchesKeyword(std::string_view word, std::string_view key) {
   if (word.size() > 10) return false;
   const std::string w = Upper(word);

@@ -7,8 +7,9 @@
 #include <string_view>
 #include <utility>
 
-#include "seadyn/deck/memory.h"
+#include "seadyn/common/large_memory.h"
 #include "seadyn/deck/record_reader.h"
+#include "seadyn/model/user_model_builder.h"
 #include "seadyn/physics/user_models.h"
 
 namespace seadyn::model {
@@ -547,7 +548,7 @@ void Builder::Libraries() {
 // Nodes: NODE and LINE records in input order (sections 6.11, 6.14)
 
 void Builder::Nodes() {
-  deck::ReserveLarge(&model_.nodes, static_cast<std::size_t>(nn_));  // huge pages (memory.h)
+  common::ReserveLarge(&model_.nodes, static_cast<std::size_t>(nn_));  // huge pages (memory.h)
   model_.nodes.resize(static_cast<std::size_t>(nn_));
   for (int i = 0; i < nn_; ++i) model_.nodes[static_cast<std::size_t>(i)].id = NodeId::FromIndex(i);
   defined_.assign(static_cast<std::size_t>(nn_), 0);
@@ -1367,8 +1368,8 @@ bool Builder::ElementFromRecord(const deck::ElemRecord& r, int record_index, Ele
 // with the same properties.
 void Builder::Elements() {
   const auto& recs = def_.elem;
-  deck::ReserveLarge(&model_.elements, static_cast<std::size_t>(ne_));  // huge pages
-  model_.elements.resize(static_cast<std::size_t>(ne_));                // id 0 until defined
+  common::ReserveLarge(&model_.elements, static_cast<std::size_t>(ne_));  // huge pages
+  model_.elements.resize(static_cast<std::size_t>(ne_));                  // id 0 until defined
   if (recs.empty()) {
     if (ne_ > 0) {
       ProbErr(2, "NE",
@@ -1710,8 +1711,8 @@ std::optional<BuildResult> Builder::Build() {
   StrumStrings();
   // The user models (DRAG, TFNU, CURU data sets: compiled expressions) and the references
   // to them from drag codes and negative FLOW/TFUN codes.
-  model_.user_models = physics::UserModels::FromRecords(def_.user_models);
-  if (!physics::CheckUserModelReferences(def_, model_.user_models.get(), diags_)) failed_ = true;
+  model_.user_models = UserModelsFromRecords(def_.user_models);
+  if (!CheckUserModelReferences(def_, model_.user_models.get(), diags_)) failed_ = true;
   if (failed_) return std::nullopt;
   for (auto& c : catenaries_) {
     if (!c) return std::nullopt;  // cannot happen without an error

@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string Label(const model::TimeFunction& f) { return "TFUN " + std::to_string(f.number); }
+std::string Label(const TimeFunction& f) { return "TFUN " + std::to_string(f.number); }
 
 std::string Number(double x) {
   std::ostringstream s;
@@ -100,8 +100,7 @@ TimeFunctionValue TabularFunction(const TimeFunctionParameters& p, double t) {
   return v;
 }
 
-bool CheckTimeFunction(const model::TimeFunction& function, const UserModels* user,
-                       std::string* why) {
+bool CheckTimeFunction(const TimeFunction& function, const UserModels* user, std::string* why) {
   const auto fail = [&](const std::string& what) {
     if (why != nullptr) *why = Label(function) + ": " + what;
     return false;
@@ -130,7 +129,7 @@ bool CheckTimeFunction(const model::TimeFunction& function, const UserModels* us
               ": no such built-in time function (1 ramp, 2 sine, 3 tabular, 4 random file)");
 }
 
-bool EvaluateTimeFunction(const model::TimeFunction& function, double t, UserModelEvaluator* user,
+bool EvaluateTimeFunction(const TimeFunction& function, double t, UserModelEvaluator* user,
                           TimeFunctionValue* out, std::string* why) {
   *out = TimeFunctionValue{};
   switch (function.code) {
@@ -163,13 +162,13 @@ bool EvaluateTimeFunction(const model::TimeFunction& function, double t, UserMod
   return true;
 }
 
-double RampFactor(deck::Ramp ramp, double lambda) {
+double RampFactor(common::Ramp ramp, double lambda) {
   switch (ramp) {
-    case deck::Ramp::kUp:
+    case common::Ramp::kUp:
       return lambda;
-    case deck::Ramp::kDown:
+    case common::Ramp::kDown:
       return 1.0 - lambda;
-    case deck::Ramp::kHold:
+    case common::Ramp::kHold:
       break;
   }
   return 1.0;

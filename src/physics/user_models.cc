@@ -9,7 +9,7 @@
 #include <sstream>
 #include <utility>
 
-#include "seadyn/deck/record_reader.h"
+#include "seadyn/common/user_expression.h"
 
 namespace seadyn::physics {
 namespace {
@@ -31,7 +31,7 @@ void InsertSorted(std::vector<T>* v, T item) {
 
 /// True when `text` may depend on REN or RET: it names something other than the drag
 /// variables without the Reynolds numbers (ITYPE, NUM, INDRAG, CN), PI, muparser's constants
-/// and pure functions, and the upper-case aliases of deck/user_records.cc. Conservative: an
+/// and pure functions, and the upper-case aliases of common/user_expression.cc. Conservative: an
 /// unknown name counts as a dependence.
 bool MayDependOnReynolds(const std::string& text) {
   static const char* const kPure[] = {
@@ -89,33 +89,6 @@ std::string Number(double x) {
 // ---------------------------------------------------------------------------------------------
 // UserModels
 
-std::shared_ptr<const UserModels> UserModels::FromRecords(
-    const std::vector<deck::UserModelRecord>& records) {
-  auto models = std::make_shared<UserModels>();
-  for (const deck::UserModelRecord& r : records) {
-    if (!r.valid || r.expressions.empty()) continue;
-    switch (r.kind) {
-      case deck::UserModelKind::kDrag:
-        models->AddDrag({r.number, r.expressions[0].text,
-                         r.expressions.size() > 1 ? r.expressions[1].text : "0"});
-        break;
-      case deck::UserModelKind::kTimeFunction:
-        models->AddTimeFunction({r.number, r.expressions[0].text});
-        break;
-      case deck::UserModelKind::kFlow: {
-        UserFlowField f;
-        f.number = r.number;
-        for (std::size_t i = 0; i < 3; ++i) {
-          f.v[i] = i < r.expressions.size() ? r.expressions[i].text : "0";
-        }
-        models->AddFlow(std::move(f));
-        break;
-      }
-    }
-  }
-  return models;
-}
-
 int UserModels::FindDrag(int number) const { return FindByNumber(drag_, number); }
 int UserModels::FindTimeFunction(int number) const { return FindByNumber(time_functions_, number); }
 int UserModels::FindFlow(int number) const { return FindByNumber(flows_, number); }
@@ -129,11 +102,11 @@ void UserModels::AddFlow(UserFlowField f) { InsertSorted(&flows_, std::move(f));
 // ---------------------------------------------------------------------------------------------
 // UserModelEvaluator
 
-using deck::UserExpressionProgram;
-using deck::UserModelKind;
+using common::UserExpressionProgram;
+using common::UserModelKind;
 
 struct UserModelEvaluator::Impl {
-  // Variable slots, in the order of deck::UserExpressionVariables.
+  // Variable slots, in the order of common::UserExpressionVariables.
   std::array<double, 6> drag{};   // REN RET ITYPE NUM INDRAG CN
   std::array<double, 21> time{};  // T P1..P20
   std::array<double, 14> flow{};  // X Y Z T P1..P10
@@ -171,9 +144,11 @@ std::unique_ptr<UserModelEvaluator> UserModelEvaluator::Create(const UserModels&
     if (program == nullptr && ok) {
       ok = false;
       if (why != nullptr) {
-        *why = std::string(deck::Keyword(kind)) + " model " + std::to_string(number) + ", " +
-               std::string(deck::UserExpressionNames(kind)[static_cast<std::size_t>(expression)]) +
-               " '" + text + "', character " + std::to_string(pos + 1) + ": " + message;
+        *why =
+            std::string(common::UserModelKeyword(kind)) + " model " + std::to_string(number) +
+            ", " +
+            std::string(common::UserExpressionNames(kind)[static_cast<std::size_t>(expression)]) +
+            " '" + text + "', character " + std::to_string(pos + 1) + ": " + message;
       }
     }
     return program;
@@ -309,52 +284,6 @@ bool UserModelEvaluator::Flow(int number, const Eigen::Vector3d& x, double t,
   }
   *v = out;
   return true;
-}
-
-// ---------------------------------------------------------------------------------------------
-
-bool CheckUserModelReferences(const deck::ProblemDefinition& def, const UserModels* models,
-                              deck::Diagnostics* diags) {
-  bool ok = true;
-  const auto has = [&](int (UserModels::*find)(int) const, int number) {
-    return models != nullptr && (models->*find)(number) >= 0;
-  };
-  if (def.prob.user_drag) {
-    const auto check_drag = [&](const deck::RawRecord& raw, std::string_view keyword, int ordinal,
-                                std::string_view name, int code) {
-      if (code == 0 || has(&UserModels::FindDrag, code)) return;
-      ok = false;
-      deck::WordError(diags, raw, deck::RecordLabel(keyword, ordinal), 2, name,
-                      "drag model " + std::to_string(code) +
-                          " is not defined (INDRAG != 0 calls the user drag model of a nonzero "
-                          "drag code: give DRAG record " +
-                          std::to_string(code) +
-                          ", or use drag code 0 for the built-in coefficients)");
-    };
-    for (const deck::MateRecord& m : def.mate) {
-      check_drag(m.raw, "MATE", m.ordinal, "IDRG", m.drag_code);
-    }
-    for (const deck::BodyRecord& b : def.body) {
-      check_drag(b.raw, "BODY", b.ordinal, "IDRB", b.drag_code);
-    }
-  }
-  for (const deck::FlowRecord& f : def.flow) {
-    if (f.code >= 0 || has(&UserModels::FindFlow, -f.code)) continue;
-    ok = false;
-    deck::WordError(diags, f.raw, deck::RecordLabel("FLOW", f.ordinal), 2, "IFLCOD",
-                    "user flow field " + std::to_string(-f.code) + " is not defined (code " +
-                        std::to_string(f.code) + " calls CURU model " + std::to_string(-f.code) +
-                        ")");
-  }
-  for (const deck::TfunRecord& t : def.tfun) {
-    if (t.code >= 0 || has(&UserModels::FindTimeFunction, -t.code)) continue;
-    ok = false;
-    deck::WordError(diags, t.raw, deck::RecordLabel("TFUN", t.ordinal), 2, "ITFCOD",
-                    "user time function " + std::to_string(-t.code) + " is not defined (code " +
-                        std::to_string(t.code) + " calls TFNU model " + std::to_string(-t.code) +
-                        ")");
-  }
-  return ok;
 }
 
 }  // namespace seadyn::physics

@@ -236,7 +236,7 @@ bool DecodeGrowth(Decoder* d, SavedState::Growth* g, std::string* why) {
     }
     n.role = static_cast<model::NodeRole>(role);
     n.source.origin = static_cast<model::NodeOrigin>(origin);
-    n.source.record.set = static_cast<deck::DataSet>(set);
+    n.source.record.set = static_cast<common::DataSet>(set);
   }
   std::size_t ne = 0;
   if (!d->Count(65, &ne)) return false;  // bytes per element

@@ -6,8 +6,8 @@
 #include <array>
 #include <cstddef>
 
+#include "seadyn/model/environment.h"
 #include "seadyn/physics/drag.h"
-#include "seadyn/physics/environment.h"
 
 namespace seadyn::solve {
 namespace {
@@ -85,17 +85,17 @@ void Fill(const model::Model& model, const model::State& state, const MassOption
   for (const model::BodyLocation& bl : model.body_locations) {
     const model::Body& body = model.bodies[static_cast<std::size_t>(bl.body_index)];
     const int i = bl.node.index();
-    const double ms = physics::BodyMass(model, body);
+    const double ms = model::BodyMass(model, body);
     double ma = 0.0;
     if (options.added_mass) {
       const Eigen::Vector3d x = state.positions.segment<3>(3 * i);
-      ma = physics::BodyAddedMass(model, body, physics::FluidIndexAt(model, x));
+      ma = model::BodyAddedMass(model, body, model::FluidIndexAt(model, x));
     }
     Eigen::Matrix3d p = Eigen::Matrix3d::Identity();
     if (directional && body.cylinder() && ma != 0.0) {
       // O(NE) lookup, no allocation: the cylinder's orienting elements (6.4 note 1).
-      const Eigen::Vector3d axis = physics::CylinderAxis(
-          model, state.positions, physics::CylinderAxisElements(model, bl.node));
+      const Eigen::Vector3d axis =
+          model::CylinderAxis(model, state.positions, model::CylinderAxisElements(model, bl.node));
       if (axis.squaredNorm() > 0.0) p -= axis * axis.transpose();
     }
     const Eigen::Matrix3d m = ms * Eigen::Matrix3d::Identity() + ma * p;
@@ -123,13 +123,13 @@ bool MassOptions::IsValid(std::string* /*why*/) const { return true; }
 double ElementStructuralMass(const model::Model& model, const model::State& state, int e) {
   if (!state.active[static_cast<std::size_t>(e)]) return 0.0;
   const model::Element& el = model.elements[static_cast<std::size_t>(e)];
-  return physics::LineMassPerLength(model, model.material_of(el)) * state.unstretched_lengths[e];
+  return model::LineMassPerLength(model, model.material_of(el)) * state.unstretched_lengths[e];
 }
 
 double ElementAddedMass(const model::Model& model, const model::State& state, int e) {
   if (!state.active[static_cast<std::size_t>(e)]) return 0.0;
   const model::Element& el = model.elements[static_cast<std::size_t>(e)];
-  return physics::LineAddedMassPerLength(model, model.material_of(el), el.fluid_index) *
+  return model::LineAddedMassPerLength(model, model.material_of(el), el.fluid_index) *
          state.unstretched_lengths[e];
 }
 

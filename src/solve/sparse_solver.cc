@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "seadyn/deck/memory.h"
+#include "seadyn/common/large_memory.h"
 
 namespace seadyn::solve {
 
@@ -96,7 +96,7 @@ void FillReducingOrder(const SparseMatrix& lower, std::vector<int>* order) {
 template <typename T>
 void Size(std::vector<T>* v, std::size_t n, T value) {
   v->clear();
-  deck::ReserveLarge(v, n);
+  common::ReserveLarge(v, n);
   v->assign(n, value);
 }
 

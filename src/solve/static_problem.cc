@@ -6,8 +6,8 @@
 #include <utility>
 
 #include "seadyn/deck/record_reader.h"
+#include "seadyn/model/environment.h"
 #include "seadyn/physics/drag.h"
-#include "seadyn/physics/environment.h"
 #include "seadyn/physics/line_element.h"
 #include "seadyn/physics/user_models.h"
 
@@ -393,12 +393,12 @@ bool StaticProblem::Setup(const StaticContext& context, const model::State& star
                         : physics::Compression::kTensionOnly;
     {
       const model::Material& mat = m.materials[static_cast<std::size_t>(el.material_index)];
-      d.fluid = physics::FluidOf(m, el.fluid_index);
+      d.fluid = model::FluidOf(m, el.fluid_index);
       d.diameter = mat.diameter;
       d.drag_code = mat.drag_code;
     }
     if (el.kind == model::ElementKind::kCatenary) {
-      d.weight = physics::LineWeightPerLength(
+      d.weight = model::LineWeightPerLength(
           m, m.materials[static_cast<std::size_t>(el.material_index)], el.fluid_index);
     }
   }
@@ -420,7 +420,7 @@ bool StaticProblem::Setup(const StaticContext& context, const model::State& star
       const ElementData& d = elements_[static_cast<std::size_t>(e)];
       if (!d.active || d.kind == model::ElementKind::kCatenary) continue;
       const Eigen::Vector3d w =
-          physics::ElementGravityLoad(m, m.elements[static_cast<std::size_t>(e)], d.l0);
+          model::ElementGravityLoad(m, m.elements[static_cast<std::size_t>(e)], d.l0);
       gravity_load_.segment<3>(3 * d.a) += 0.5 * w;
       gravity_load_.segment<3>(3 * d.b) += 0.5 * w;
     }
@@ -429,7 +429,7 @@ bool StaticProblem::Setup(const StaticContext& context, const model::State& star
       const model::Body& body = m.bodies[static_cast<std::size_t>(bl.body_index)];
       const Eigen::Vector3d p = start.positions.segment<3>(3 * bl.node.index());
       gravity_load_.segment<3>(3 * bl.node.index()) +=
-          physics::BodyGravityLoad(m, body, physics::FluidIndexAt(m, p));
+          model::BodyGravityLoad(m, body, model::FluidIndexAt(m, p));
     }
   }
   if (gravity_ramp_ != deck::Ramp::kHold && gravity_load_.squaredNorm() > 0.0) incremental_ = true;
@@ -447,8 +447,8 @@ bool StaticProblem::Setup(const StaticContext& context, const model::State& star
                   "flow field " + Num(rec.flow_field) + " is not defined by a FLOW record");
     } else {
       std::string why;
-      if (!physics::CheckFlowField(m.flows[static_cast<std::size_t>(flow_index_)], user_models_,
-                                   &why)) {
+      if (!model::CheckFlowField(m.flows[static_cast<std::size_t>(flow_index_)], user_models_,
+                                 &why)) {
         errors.Word(rec.raw, label, 2, "NFLUID", why);
       }
     }
@@ -501,7 +501,7 @@ bool StaticProblem::Setup(const StaticContext& context, const model::State& star
     for (std::size_t i = 0; i < m.body_locations.size(); ++i) {
       const model::BodyLocation& bl = m.body_locations[i];
       if (m.bodies[static_cast<std::size_t>(bl.body_index)].cylinder()) {
-        body_axes_.push_back(physics::CylinderAxisElements(m, bl.node));
+        body_axes_.push_back(model::CylinderAxisElements(m, bl.node));
       } else {
         body_axes_.push_back({-1, -1});
       }
@@ -708,12 +708,12 @@ bool StaticProblem::EvaluateFlows(const Eigen::VectorXd& x, std::string* why) {
   for (std::size_t e = 0; e < elements_.size(); ++e) {
     const ElementData& d = elements_[e];
     const Eigen::Vector3d mid = 0.5 * (x.segment<3>(3 * d.a) + x.segment<3>(3 * d.b));
-    if (!physics::FlowVelocity(field, mid, time_, flow_scale_, user_.get(), &v, why)) return false;
+    if (!model::FlowVelocity(field, mid, time_, flow_scale_, user_.get(), &v, why)) return false;
     cached_element_flow_.segment<3>(3 * static_cast<int>(e)) = v;
   }
   for (int n = 0; n < m.node_count(); ++n) {
-    if (!physics::FlowVelocity(field, x.segment<3>(3 * n), time_, flow_scale_, user_.get(), &v,
-                               why)) {
+    if (!model::FlowVelocity(field, x.segment<3>(3 * n), time_, flow_scale_, user_.get(), &v,
+                             why)) {
       return false;
     }
     cached_node_flow_.segment<3>(3 * n) = v;
@@ -736,7 +736,7 @@ bool StaticProblem::FlowAt(const Eigen::Vector3d& p, double flow_factor, Eigen::
     return true;
   }
   const model::FlowField& field = model_->flows[static_cast<std::size_t>(flow_index_)];
-  return physics::FlowVelocity(field, p, time_, flow_scale_ * flow_factor, user_.get(), v, why);
+  return model::FlowVelocity(field, p, time_, flow_scale_ * flow_factor, user_.get(), v, why);
 }
 
 bool StaticProblem::EvaluateTfun(int index, double time, physics::TimeFunctionValue* out,
@@ -787,7 +787,7 @@ void StaticProblem::AddElementGravity(int e, double sign) {
     return;
   }
   const Eigen::Vector3d w =
-      physics::ElementGravityLoad(*model_, model_->elements[static_cast<std::size_t>(e)], d.l0);
+      model::ElementGravityLoad(*model_, model_->elements[static_cast<std::size_t>(e)], d.l0);
   gravity_load_.segment<3>(3 * d.a) += 0.5 * sign * w;
   gravity_load_.segment<3>(3 * d.b) += 0.5 * sign * w;
 }
@@ -934,12 +934,12 @@ bool StaticProblem::AddDrag(double factor, double flow_factor, const Eigen::Vect
       return false;
     }
     if (moving_) v -= velocities_.segment<3>(3 * n);
-    const physics::FluidState fluid = physics::FluidAt(m, p);
+    const physics::FluidState fluid = model::FluidAt(m, p);
     Eigen::Vector3d axis = Eigen::Vector3d::Zero();
-    if (body.cylinder()) axis = physics::CylinderAxis(m, x, body_axes_[i]);
+    if (body.cylinder()) axis = model::CylinderAxis(m, x, body_axes_[i]);
     Eigen::Vector3d force;
     Eigen::Matrix3d dfdv;
-    if (!physics::BodyDrag(body, axis, v, fluid, drag_model_.get(), &force, &dfdv, why)) {
+    if (!model::BodyDrag(body, axis, v, fluid, drag_model_.get(), &force, &dfdv, why)) {
       return false;
     }
     r->segment<3>(3 * n) += factor * force;

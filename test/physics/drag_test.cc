@@ -8,11 +8,16 @@
 #include <functional>
 #include <string>
 
+#include "seadyn/model/environment.h"
+
 namespace seadyn::physics {
 namespace {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
+using model::BodyDrag;
+using model::CylinderAxis;
+using model::CylinderAxisElements;
 
 constexpr double kPi = 3.14159265358979323846;
 

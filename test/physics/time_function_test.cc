@@ -13,8 +13,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-model::TimeFunction Make(int number, int code, std::initializer_list<double> tparm) {
-  model::TimeFunction f;
+TimeFunction Make(int number, int code, std::initializer_list<double> tparm) {
+  TimeFunction f;
   f.number = number;
   f.code = code;
   std::size_t i = 0;
@@ -22,7 +22,7 @@ model::TimeFunction Make(int number, int code, std::initializer_list<double> tpa
   return f;
 }
 
-TimeFunctionValue Eval(const model::TimeFunction& f, double t) {
+TimeFunctionValue Eval(const TimeFunction& f, double t) {
   TimeFunctionValue v;
   std::string why;
   EXPECT_TRUE(EvaluateTimeFunction(f, t, nullptr, &v, &why)) << why;
@@ -30,7 +30,7 @@ TimeFunctionValue Eval(const model::TimeFunction& f, double t) {
 }
 
 // Checks rate and acceleration against central differences of the values.
-void ExpectDerivatives(const model::TimeFunction& f, double t) {
+void ExpectDerivatives(const TimeFunction& f, double t) {
   const double h = 1e-5;
   const TimeFunctionValue v = Eval(f, t);
   const double fp = Eval(f, t + h).value, fm = Eval(f, t - h).value;
@@ -40,7 +40,7 @@ void ExpectDerivatives(const model::TimeFunction& f, double t) {
 }
 
 TEST(TimeFunctionRamp, BuildUpAndHold) {
-  const model::TimeFunction f = Make(1, 1, {1.0, 0.0, 3.0, 2.0});
+  const TimeFunction f = Make(1, 1, {1.0, 0.0, 3.0, 2.0});
   EXPECT_EQ(Eval(f, 0.0).value, 0.0);
   EXPECT_EQ(Eval(f, 0.0).rate, 0.0);
   EXPECT_EQ(Eval(f, 1.0).value, 0.0);
@@ -50,11 +50,11 @@ TEST(TimeFunctionRamp, BuildUpAndHold) {
   EXPECT_EQ(Eval(f, 3.0).rate, 0.0);
   EXPECT_EQ(Eval(f, 100.0).value, 2.0);  // held, not extrapolated
   // Decay from 5 to 1 between T = 0 and 8.
-  const model::TimeFunction decay = Make(2, 1, {0.0, 5.0, 8.0, 1.0});
+  const TimeFunction decay = Make(2, 1, {0.0, 5.0, 8.0, 1.0});
   EXPECT_EQ(Eval(decay, 2.0).value, 4.0);
   EXPECT_EQ(Eval(decay, 2.0).rate, -0.5);
   // T2 <= T1: a step at T1.
-  const model::TimeFunction step = Make(3, 1, {2.0, 1.0, 2.0, 3.0});
+  const TimeFunction step = Make(3, 1, {2.0, 1.0, 2.0, 3.0});
   EXPECT_EQ(Eval(step, 1.999).value, 1.0);
   EXPECT_EQ(Eval(step, 2.0).value, 3.0);
   EXPECT_EQ(Eval(step, 2.0).rate, 0.0);
@@ -62,7 +62,7 @@ TEST(TimeFunctionRamp, BuildUpAndHold) {
 
 TEST(TimeFunctionSine, ShiftedRampedDecayed) {
   // A = 2, To = 4 (w = pi/2), Ts = 1, B = 0.5.
-  const model::TimeFunction plain = Make(1, 2, {2.0, 4.0, 1.0, 0.5});
+  const TimeFunction plain = Make(1, 2, {2.0, 4.0, 1.0, 0.5});
   const double w = kPi / 2;
   EXPECT_DOUBLE_EQ(Eval(plain, 2.0).value, 2.5);  // 2 sin(pi/2) + 0.5
   EXPECT_NEAR(Eval(plain, 2.0).rate, 0.0, 1e-15);
@@ -71,7 +71,7 @@ TEST(TimeFunctionSine, ShiftedRampedDecayed) {
   for (double t : {0.3, 1.7, 2.9}) ExpectDerivatives(plain, t);
 
   // TR = 2: the amplitude ramps from 0 at Ts = 1 to A at 3.
-  const model::TimeFunction ramped = Make(2, 2, {2.0, 4.0, 1.0, 0.5, 2.0});
+  const TimeFunction ramped = Make(2, 2, {2.0, 4.0, 1.0, 0.5, 2.0});
   EXPECT_EQ(Eval(ramped, 0.5).value, 0.5);
   EXPECT_EQ(Eval(ramped, 0.5).rate, 0.0);
   EXPECT_DOUBLE_EQ(Eval(ramped, 2.0).value, 0.5 * 2.0 * 1.0 + 0.5);
@@ -79,18 +79,18 @@ TEST(TimeFunctionSine, ShiftedRampedDecayed) {
   for (double t : {1.5, 2.2, 3.5}) ExpectDerivatives(ramped, t);
 
   // TR = 2, TE = 3: decays exponentially after Ts + TR = 3.
-  const model::TimeFunction decayed = Make(3, 2, {2.0, 4.0, 1.0, 0.5, 2.0, 3.0});
+  const TimeFunction decayed = Make(3, 2, {2.0, 4.0, 1.0, 0.5, 2.0, 3.0});
   EXPECT_DOUBLE_EQ(Eval(decayed, 2.0).value, Eval(ramped, 2.0).value);
   EXPECT_DOUBLE_EQ(Eval(decayed, 6.0).value, std::exp(-1.0) * 2.0 * std::sin(5 * w) + 0.5);
   for (double t : {3.4, 5.0, 8.1}) ExpectDerivatives(decayed, t);
   // TE without TR: full amplitude until Ts, then the decay.
-  const model::TimeFunction decay_only = Make(4, 2, {2.0, 4.0, 1.0, 0.0, 0.0, 3.0});
+  const TimeFunction decay_only = Make(4, 2, {2.0, 4.0, 1.0, 0.0, 0.0, 3.0});
   EXPECT_DOUBLE_EQ(Eval(decay_only, 0.5).value, 2.0 * std::sin(-0.5 * w));
   EXPECT_DOUBLE_EQ(Eval(decay_only, 4.0).value, std::exp(-1.0) * 2.0 * std::sin(3 * w));
 
   std::string why;
   TimeFunctionValue v;
-  const model::TimeFunction no_period = Make(5, 2, {2.0, 0.0});
+  const TimeFunction no_period = Make(5, 2, {2.0, 0.0});
   EXPECT_FALSE(CheckTimeFunction(no_period, nullptr, &why));
   EXPECT_EQ(why, "TFUN 5: the sine's period To (TPARM 2) must be positive, found 0");
   EXPECT_FALSE(EvaluateTimeFunction(no_period, 1.0, nullptr, &v, &why));
@@ -99,8 +99,8 @@ TEST(TimeFunctionSine, ShiftedRampedDecayed) {
 
 // Table 8-4: the tow turns by 30 degrees at T = 1.
 TEST(TimeFunctionTabular, Table84) {
-  const model::TimeFunction x = Make(1, 3, {1, 1, 1, 1, .866, 90, .866});
-  const model::TimeFunction y = Make(2, 3, {0, 1, 0, 1, .5, 90, .5});
+  const TimeFunction x = Make(1, 3, {1, 1, 1, 1, .866, 90, .866});
+  const TimeFunction y = Make(2, 3, {0, 1, 0, 1, .5, 90, .5});
   EXPECT_EQ(TabularPointCount(x.parameters), 3);
   EXPECT_EQ(TabularPointCount(y.parameters), 3);
   for (double t : {0.0, 0.5, 0.999}) {
@@ -117,7 +117,7 @@ TEST(TimeFunctionTabular, Table84) {
 }
 
 TEST(TimeFunctionTabular, InterpolationAndEnds) {
-  model::TimeFunction f = Make(4, 3, {-1.0, 0.0, 0.0, 2.0, 4.0, 3.0, 1.0, 5.0, 1.0});
+  TimeFunction f = Make(4, 3, {-1.0, 0.0, 0.0, 2.0, 4.0, 3.0, 1.0, 5.0, 1.0});
   f.parameters[19] = 7.0;  // FB
   EXPECT_EQ(TabularPointCount(f.parameters), 4);
   EXPECT_EQ(Eval(f, -0.5).value, -1.0);  // F0
@@ -131,7 +131,7 @@ TEST(TimeFunctionTabular, InterpolationAndEnds) {
   EXPECT_EQ(Eval(f, 5.1).value, 7.0);  // FB
   EXPECT_EQ(Eval(f, 5.1).acceleration, 0.0);
   // Nine points fill TPARM 2..19.
-  model::TimeFunction full;
+  TimeFunction full;
   full.code = 3;
   for (int k = 0; k < 9; ++k) {
     full.parameters[static_cast<std::size_t>(1 + 2 * k)] = k;
@@ -140,26 +140,26 @@ TEST(TimeFunctionTabular, InterpolationAndEnds) {
   EXPECT_EQ(TabularPointCount(full.parameters), 9);
   EXPECT_EQ(Eval(full, 7.5).value, 56.5);
   // A decreasing time ends the table.
-  const model::TimeFunction stop = Make(6, 3, {0, 1, 1, 2, 2, 1.5, 9});
+  const TimeFunction stop = Make(6, 3, {0, 1, 1, 2, 2, 1.5, 9});
   EXPECT_EQ(TabularPointCount(stop.parameters), 2);
 }
 
 TEST(TimeFunctionCodes, RandomFileUserAndUnknown) {
   std::string why;
   TimeFunctionValue v;
-  const model::TimeFunction random = Make(7, 4, {1, 0, 1});
+  const TimeFunction random = Make(7, 4, {1, 0, 1});
   EXPECT_FALSE(CheckTimeFunction(random, nullptr, &why));
   EXPECT_EQ(why, "TFUN 7: code 4 (random file input) is not supported yet");
   EXPECT_FALSE(EvaluateTimeFunction(random, 1.0, nullptr, &v, &why));
   EXPECT_EQ(why, "TFUN 7: code 4 (random file input) is not supported yet");
 
-  const model::TimeFunction unknown = Make(8, 5, {});
+  const TimeFunction unknown = Make(8, 5, {});
   EXPECT_FALSE(CheckTimeFunction(unknown, nullptr, &why));
   EXPECT_EQ(why,
             "TFUN 8: code 5: no such built-in time function (1 ramp, 2 sine, 3 tabular, 4 "
             "random file)");
 
-  const model::TimeFunction user = Make(9, -2, {3.0, 0.5});
+  const TimeFunction user = Make(9, -2, {3.0, 0.5});
   EXPECT_FALSE(CheckTimeFunction(user, nullptr, &why));
   EXPECT_EQ(why, "TFUN 9: code -2: user time function 2 (TFNU) is not defined");
   EXPECT_FALSE(EvaluateTimeFunction(user, 1.0, nullptr, &v, &why));
@@ -181,9 +181,9 @@ TEST(TimeFunctionCodes, RandomFileUserAndUnknown) {
 }
 
 TEST(TimeFunctionRamp, StaticVariationFactor) {
-  EXPECT_EQ(RampFactor(deck::Ramp::kUp, 0.25), 0.25);
-  EXPECT_EQ(RampFactor(deck::Ramp::kHold, 0.25), 1.0);
-  EXPECT_EQ(RampFactor(deck::Ramp::kDown, 0.25), 0.75);
+  EXPECT_EQ(RampFactor(common::Ramp::kUp, 0.25), 0.25);
+  EXPECT_EQ(RampFactor(common::Ramp::kHold, 0.25), 1.0);
+  EXPECT_EQ(RampFactor(common::Ramp::kDown, 0.25), 0.75);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "seadyn/deck/problem_records.h"
+#include "seadyn/model/user_model_builder.h"
 
 namespace seadyn::physics {
 namespace {
@@ -52,7 +53,7 @@ TEST(UserModelsDrag, Table85ReproducesTheFortranExactly) {
       Records(deck::UserModelKind::kDrag,
               std::string("1, '") + kTable85Cn + "',\n   '" + kTable85Ct + "'\n", &diags);
   ASSERT_EQ(diags.FormatAll(), "");
-  const std::shared_ptr<const UserModels> models = UserModels::FromRecords(records);
+  const std::shared_ptr<const UserModels> models = model::UserModelsFromRecords(records);
   ASSERT_EQ(models->drag_models().size(), 1u);
   EXPECT_EQ(models->FindDrag(1), 0);
   EXPECT_EQ(models->FindDrag(2), -1);
@@ -157,7 +158,7 @@ TEST(UserModelsEvaluator, InvalidRecordsAreSkipped) {
   const auto records = Records(deck::UserModelKind::kTimeFunction, "1, 'T'\n2, 'Q'\n", &diags);
   ASSERT_EQ(records.size(), 2u);
   EXPECT_TRUE(diags.has_errors());
-  const auto models = UserModels::FromRecords(records);
+  const auto models = model::UserModelsFromRecords(records);
   EXPECT_EQ(models->FindTimeFunction(1), 0);
   EXPECT_EQ(models->FindTimeFunction(2), -1);
   EXPECT_FALSE(models->empty());
@@ -236,7 +237,7 @@ TEST(UserModelsReferences, UndefinedModelsAreErrors) {
   UserModels models;
   models.AddDrag({1, "1", "0"});
   deck::Diagnostics diags("d.sdn");
-  EXPECT_FALSE(CheckUserModelReferences(def, &models, &diags));
+  EXPECT_FALSE(model::CheckUserModelReferences(def, &models, &diags));
   EXPECT_EQ(diags.FormatAll(),
             "d.sdn:10:3: error: MATE record 2, word 2 (IDRG): drag model 5 is not defined "
             "(INDRAG != 0 calls the user drag model of a nonzero drag code: give DRAG record 5, "
@@ -251,11 +252,11 @@ TEST(UserModelsReferences, UndefinedModelsAreErrors) {
   models.AddFlow({2, {"1", "0", "0"}});
   models.AddTimeFunction({3, "T"});
   deck::Diagnostics clean;
-  EXPECT_TRUE(CheckUserModelReferences(def, &models, &clean));
+  EXPECT_TRUE(model::CheckUserModelReferences(def, &models, &clean));
   EXPECT_EQ(clean.FormatAll(), "");
   // No user models at all.
   deck::Diagnostics none("d.sdn");
-  EXPECT_FALSE(CheckUserModelReferences(def, nullptr, &none));
+  EXPECT_FALSE(model::CheckUserModelReferences(def, nullptr, &none));
   EXPECT_EQ(none.all().size(), 2u);
 }
 

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "seadyn/common/text.h"
+
 namespace seadyn::deck {
 
 /// True when `word` is the keyword `key` (the key's canonical 3- or 4-character form).
@@ -20,7 +22,6 @@ int FindKeyword(std::string_view word, const std::vector<std::string_view>& keys
 /// when nothing is close. Used for "unknown keyword 'ELMN' (did you mean ELEM?)".
 std::string SuggestKeyword(std::string_view word, const std::vector<std::string_view>& keys);
 
-/// `word` upper-cased.
-std::string Upper(std::string_view word);
+using common::Upper;
 
 }  // namespace seadyn::deck

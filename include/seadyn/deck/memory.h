@@ -1,30 +1,20 @@
 #pragma once
 /// \file
-/// Memory for large decks. On this project's machines a page fault costs several microseconds
-/// (virtualised), and a 100,000-element deck keeps about 100 MB of records and model: touched
-/// 4 KiB at a time, the faults cost more than the reading itself. Large, long-lived blocks are
-/// therefore advised for transparent huge pages (Linux `madvise(MADV_HUGEPAGE)`; a no-op
-/// elsewhere or when the kernel declines).
+/// The deck reader's record memory: an arena for a whole deck's records, and an allocator
+/// that travels with its container. Large blocks are advised for huge pages
+/// (common/large_memory.h).
 
 #include <cstddef>
 #include <memory_resource>
 #include <type_traits>
 #include <vector>
 
+#include "seadyn/common/large_memory.h"
+
 namespace seadyn::deck {
 
-/// Advises the whole 2 MiB pages inside [data, data + bytes) for transparent huge pages.
-/// Call it on memory that has not been touched yet (right after a reserve). Blocks smaller
-/// than a huge page are left alone.
-void AdviseHugePages(void* data, std::size_t bytes);
-
-/// Reserves `n` elements in `v` and advises the new block for huge pages.
-template <typename T, typename A>
-void ReserveLarge(std::vector<T, A>* v, std::size_t n) {
-  if (n <= v->capacity()) return;
-  v->reserve(n);
-  AdviseHugePages(v->data(), v->capacity() * sizeof(T));
-}
+using common::AdviseHugePages;
+using common::ReserveLarge;
 
 /// An allocator over a memory resource that travels with its container on move assignment
 /// and swap (unlike std::pmr::polymorphic_allocator), so that a record moved into a typed

@@ -36,13 +36,13 @@
 #include <variant>
 #include <vector>
 
+#include "seadyn/common/codes.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/tokenizer.h"
 
 namespace seadyn::deck {
 
-/// The kind of a subanalysis (section 7.0).
-enum class SaoType { kDead, kLive, kTsss, kDyn, kFreq, kMode, kChek };
+using common::SaoType;
 
 /// The SAO flag records: the seven subanalysis types plus END and NEW (section 7.0, 7.5).
 enum class SaoFlag { kDead, kLive, kTsss, kDyn, kFreq, kMode, kChek, kEnd, kNew };
@@ -64,41 +64,17 @@ bool IsTimeDomain(SaoType type);
 // ---------------------------------------------------------------------------------------------
 // Codes
 
-/// SOLU word 2 (SOPTN), section 7.1.14.
-enum class SolutionMethod {
-  kMnr,  ///< modified Newton-Raphson (static; default for DEAD, LIVE, TSSS, FREQ)
-  kSli,  ///< static
-  kRfb,  ///< static; also accepted in DYN (implicit Newmark)
-  kVrs,  ///< viscous relaxation, static
-  kVrr,  ///< viscous relaxation with residual check, static
-  kDim,  ///< direct iteration method, dynamic only (default for DYN)
-};
+using common::SolutionMethod;
 /// "MNR", "SLI", "RFB", "VRS", "VRR", "DIM".
 std::string_view Keyword(SolutionMethod method);
 /// MNR, or DIM for DYN.
 SolutionMethod DefaultMethod(SaoType type);
 
-/// FIX word 2 (ICODE), section 7.1.2 note 2; kFree is what a FREE record places (7.1.3).
-enum class FixCode {
-  kFree = 0,       ///< FREE: component free
-  kFixed = 1,      ///< fixed unless a limit condition overrides
-  kPayout = 2,     ///< fixed and reserved for payout; freed by a payout mitosis
-  kPermanent = 3,  ///< fixed and not released by a limit condition
-};
+using common::FixCode;
 
-/// MOVE motion codes MC (7.1.9 note 1) and SBUO NMOTN (7.1.13).
-enum class MotionCode {
-  kNone = 0,          ///< no motion specified
-  kDisplacement = 1,  ///< displacement (angular for rigid-body angle nodes)
-  kVelocity = 2,      ///< velocity (DYN and TSSS only)
-  kAcceleration = 3,  ///< acceleration (DYN and TSSS only)
-};
+using common::MotionCode;
 
-/// What a variation code means in a static SAO (DEAD, LIVE, MODE, FREQ's implied LIVE):
-/// +1 increment from 0 to 1, 0 hold at 1, -1 decrement from 1 to 0 (LVAR 7.1.8, CURR 7.1.1,
-/// MOVE 7.1.9, SURF 7.1.16, WIND 7.1.18). In DYN and TSSS a variation code n > 0 is instead
-/// the number of a TFUN time function and 0 holds the factor at 1.
-enum class Ramp { kDown = -1, kHold = 0, kUp = 1 };
+using common::Ramp;
 /// The ramp of a (validated) static variation code: -1, 0 or +1.
 Ramp RampOf(int code);
 

@@ -23,9 +23,10 @@
 #include <string>
 #include <vector>
 
-#include "seadyn/deck/problem_records.h"
+#include "seadyn/common/codes.h"
 #include "seadyn/physics/catenary.h"
 #include "seadyn/physics/material_law.h"
+#include "seadyn/physics/time_function.h"
 #include "seadyn/physics/user_models.h"
 
 namespace seadyn::model {
@@ -65,7 +66,7 @@ struct Gravity {
   double Height(const Eigen::Vector3d& p) const { return axis < 0 ? 0.0 : -sign * p[axis]; }
 };
 
-using InputEcho = deck::InputEcho;
+using InputEcho = common::InputEcho;
 
 struct ProblemFlags {
   int node_count = 0;     ///< NN
@@ -113,7 +114,7 @@ enum class NodeOrigin : std::uint8_t {
 
 struct NodeSource {
   NodeOrigin origin = NodeOrigin::kNodeRecord;
-  deck::RecordRef record;  ///< the defining record (last definition wins, 6.14 note 5)
+  common::RecordRef record;  ///< the defining record (last definition wins, 6.14 note 5)
 };
 
 struct Node {
@@ -141,8 +142,8 @@ struct RigidBody {
 // ---------------------------------------------------------------------------------------------
 // Elements and materials
 
-using ElementKind = deck::ElementKind;    ///< KOMP: tension-only, compression, catenary
-using InitialState = deck::InitialState;  ///< ISIGO
+using ElementKind = common::ElementKind;    ///< KOMP: tension-only, compression, catenary
+using InitialState = common::InitialState;  ///< ISIGO
 
 struct ElementSource {
   int record_index = 0;    ///< into ProblemDefinition::elem: the record that gave or generated it
@@ -192,7 +193,7 @@ struct Fluid {
   bool surface_given = false;    ///< false for the highest fluid when FDEPTH is not given
   double viscosity = 0.0;        ///< kinematic viscosity (L^2/T); codes 1, 2 are ft^2/s values
   double specific_weight = 0.0;  ///< (F/L^3); codes 1, 2 are lb/ft^3 values
-  deck::FluidProperties properties = deck::FluidProperties::kGiven;
+  common::FluidProperties properties = common::FluidProperties::kGiven;
   int record_index = 0;
 };
 
@@ -221,7 +222,7 @@ struct BodyLocation {
   int record_index = 0;       ///< into ProblemDefinition::bloc
 };
 
-using LimitKind = deck::LimitKind;
+using LimitKind = common::LimitKind;
 
 /// LIMI (section 6.10).
 struct LimitSet {
@@ -265,13 +266,8 @@ struct FlowField {
   int record_index = 0;
 };
 
-/// TFUN (section 6.18).
-struct TimeFunction {
-  int number = 0;
-  int code = 0;  ///< 1 ramp, 2 sine, 3 tabular, 4 random file; < 0 user |code|
-  std::array<double, 20> parameters{};
-  int record_index = 0;
-};
+/// TFUN (section 6.18): physics::TimeFunction.
+using TimeFunction = physics::TimeFunction;
 
 /// SHIP (section 6.15), defaults applied.
 struct Ship {

@@ -37,8 +37,7 @@
 #include <array>
 #include <string>
 
-#include "seadyn/model/model.h"
-#include "seadyn/physics/environment.h"
+#include "seadyn/physics/fluid.h"
 #include "seadyn/physics/user_models.h"
 
 namespace seadyn::physics {
@@ -182,23 +181,5 @@ struct SphereDrag {
 bool SphereBodyDrag(const Eigen::Vector3d& velocity, double diameter, const FluidState& fluid,
                     int drag_code, DragCoefficientModel* coefficients, SphereDrag* out,
                     std::string* why = nullptr);
-
-/// The drag force (F) and d force / d V on `body` at a node: sphere (BLEN = 0) or in-line
-/// cylinder along `axis` (CylinderAxis; may be zero). The force acts on the body's node.
-bool BodyDrag(const model::Body& body, const Eigen::Vector3d& axis, const Eigen::Vector3d& velocity,
-              const FluidState& fluid, DragCoefficientModel* coefficients, Eigen::Vector3d* force,
-              Eigen::Matrix3d* d_force_d_velocity, std::string* why = nullptr);
-
-/// The (at most) two elements that orient a cylindrical body at `node` (6.4 note 1): the two
-/// lowest-numbered elements attached to it, as 0-based element indices (-1 when fewer).
-/// O(NE): call once per topology and keep the result.
-std::array<int, 2> CylinderAxisElements(const model::Model& model, model::NodeId node);
-
-/// The axis of a cylindrical body from its orienting elements at the current `positions`
-/// (State::positions): the average of the two elements' unit directions, the second turned
-/// to agree in sign with the first; one element: its direction; none (or zero length): zero.
-/// A unit vector or zero.
-Eigen::Vector3d CylinderAxis(const model::Model& model, const Eigen::VectorXd& positions,
-                             const std::array<int, 2>& elements);
 
 }  // namespace seadyn::physics

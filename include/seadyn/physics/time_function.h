@@ -29,11 +29,18 @@
 #include <array>
 #include <string>
 
-#include "seadyn/deck/sao_records.h"
-#include "seadyn/model/model.h"
+#include "seadyn/common/codes.h"
 #include "seadyn/physics/user_models.h"
 
 namespace seadyn::physics {
+
+/// A TFUN entry (section 6.18) as the model keeps it.
+struct TimeFunction {
+  int number = 0;
+  int code = 0;  ///< 1 ramp, 2 sine, 3 tabular, 4 random file; < 0 user |code|
+  std::array<double, 20> parameters{};
+  int record_index = 0;  ///< 0-based index of its TFUN record in the problem definition
+};
 
 /// A time function's value and its first two time derivatives.
 struct TimeFunctionValue {
@@ -56,17 +63,16 @@ int TabularPointCount(const TimeFunctionParameters& p);
 /// Whether `function` can be evaluated: codes 1-3 (code 2 needs To > 0), code 4 -> false,
 /// "TFUN 3: code 4 (random file input) is not supported yet", user codes -N need TFNU N in
 /// `user` (may be null). False with `*why` otherwise.
-bool CheckTimeFunction(const model::TimeFunction& function, const UserModels* user,
-                       std::string* why);
+bool CheckTimeFunction(const TimeFunction& function, const UserModels* user, std::string* why);
 
 /// Value and derivatives of `function` at time `t`. `user` is needed for user codes (may be
 /// null otherwise). False (with `*why`, `*out` zero) when CheckTimeFunction fails or the user
 /// expression gives a non-finite value.
-bool EvaluateTimeFunction(const model::TimeFunction& function, double t, UserModelEvaluator* user,
+bool EvaluateTimeFunction(const TimeFunction& function, double t, UserModelEvaluator* user,
                           TimeFunctionValue* out, std::string* why = nullptr);
 
 /// The factor of a static variation code at load factor `lambda` in [0, 1] (LVAR, CURR,
 /// MOVE ... in DEAD and LIVE): kUp -> lambda, kHold -> 1, kDown -> 1 - lambda.
-double RampFactor(deck::Ramp ramp, double lambda);
+double RampFactor(common::Ramp ramp, double lambda);
 
 }  // namespace seadyn::physics

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// User-defined models (the manual's DRAGCO, TFNUSR and CURUSR, appendix H) as muparser
-/// expressions from the DRAG, TFNU and CURU data sets (deck/user_records.h).
+/// expressions from the DRAG, TFNU and CURU data sets (deck/user_records.h, built by
+/// model/user_model_builder.h).
 ///
 /// Two objects:
 ///  - UserModels: the definitions of one problem (expression texts, checked at read time),
@@ -22,10 +23,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-
-#include "seadyn/deck/diagnostics.h"
-#include "seadyn/deck/problem_records.h"
-#include "seadyn/deck/user_records.h"
 
 namespace seadyn::physics {
 
@@ -53,12 +50,6 @@ struct UserFlowField {
 class UserModels {
  public:
   UserModels() = default;
-
-  /// From the parsed records: only records with `valid` set are taken (the reader reported
-  /// the others, and a deck with errors is not built). A number repeated within a kind keeps
-  /// the first record (the reader reported the repeat).
-  static std::shared_ptr<const UserModels> FromRecords(
-      const std::vector<deck::UserModelRecord>& records);
 
   bool empty() const { return drag_.empty() && time_functions_.empty() && flows_.empty(); }
   /// Index into drag_models() of model `number`, or -1.
@@ -127,19 +118,5 @@ class UserModelEvaluator {
   explicit UserModelEvaluator(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
-
-/// The builder's check that every user model a problem calls is defined (the manual's "abort
-/// of the run" for an undefined function, 6.7 note 1, 6.18 note 1), one error per reference:
-///  - INDRAG != 0 (`def.prob.user_drag`): a MATE IDRG or BODY IDRB != 0 needs DRAG NUM:
-///    `MATE record 2, word 2 (IDRG): drag model 5 is not defined (INDRAG != 0 calls the user
-///    drag model of a nonzero drag code: give DRAG record 5, or use drag code 0 for the
-///    built-in coefficients)`
-///  - FLOW code -N needs CURU N: `FLOW record 1, word 2 (IFLCOD): user flow field 2 is not
-///    defined (code -2 calls CURU model 2)`
-///  - TFUN code -N needs TFNU N: `TFUN record 1, word 2 (ITFCOD): user time function 3 is not
-///    defined (code -3 calls TFNU model 3)`
-/// `models` may be null (no user-model records). Returns true when nothing is missing.
-bool CheckUserModelReferences(const deck::ProblemDefinition& def, const UserModels* models,
-                              deck::Diagnostics* diags);
 
 }  // namespace seadyn::physics

@@ -7,8 +7,8 @@
 /// Readings (README):
 ///  - Line element e of unstretched length l0 (State::unstretched_lengths), material with G3,
 ///    DIAM d, reference medium MED and CAMC: structural mass (G3 + γ_MED·πd²/4)/g per unit
-///    unstretched length (physics::LineMassPerLength), added mass CAMC·ρ_j·πd²/4 per unit
-///    unstretched length (physics::LineAddedMassPerLength), ρ_j the density of the element's
+///    unstretched length (model::LineMassPerLength), added mass CAMC·ρ_j·πd²/4 per unit
+///    unstretched length (model::LineAddedMassPerLength), ρ_j the density of the element's
 ///    own medium MEDIUM (an element stays in its medium, 6.6 word 11). Unstretched length for
 ///    both: the displaced volume is the one buoyancy uses (γ·πd²/4 per unstretched length).
 ///    Half of each to each end node. Inactive elements (State::active false) carry no mass.
@@ -24,17 +24,17 @@
 ///    linear-interpolation consistent matrix of each element, (l0/6)·[[2M, M], [M, 2M]] with
 ///    M = m_s·I + m_a·(I − t tᵀ).
 ///  - Body (BLOC at a node, BODY with ADM, DBU, BLEN, BAMC, MEDMB): structural mass
-///    (γ_MEDMB·V − ADM)/g (physics::BodyMass; V = πD³/6 sphere, πD²/4·BLEN cylinder), added mass
-///    BAMC·ρ_j·V with j the fluid at the node's position in the State (physics::BodyAddedMass).
+///    (γ_MEDMB·V − ADM)/g (model::BodyMass; V = πD³/6 sphere, πD²/4·BLEN cylinder), added mass
+///    BAMC·ρ_j·V with j the fluid at the node's position in the State (model::BodyAddedMass).
 ///    Spheres: isotropic in every option. In-line cylinders: isotropic in kLumpedDiagonal; normal
-///    to the cylinder's axis (the attached elements, 6.4 note 1; physics::CylinderAxisElements)
+///    to the cylinder's axis (the attached elements, 6.4 note 1; model::CylinderAxisElements)
 ///    in kLumpedBlock and kConsistent. Bodies are always lumped at their node (also in
 ///    kConsistent). Rigid bodies (mooring buoys, ships: master/slave, BMOM) are not modelled
 ///    here (no solver supports them in dynamics, sections 3 and 6.4 note 5): a body location at
 ///    a mooring-buoy master gets its translational mass at that node like a lumped body; angle
 ///    and slave nodes get what their elements give (slaves) or nothing (angle nodes).
 ///  - Masses are weights over g = GRAV (model.flags.gravity.acceleration); with g = 0 (IDIR 0
-///    and no GRAV) every mass is zero (physics::LineMassPerLength), which MODE and DYN report.
+///    and no GRAV) every mass is zero (model::LineMassPerLength), which MODE and DYN report.
 ///    A problem without gravity loading but with mass gives IDIR 0 and GRAV (the reader warns
 ///    that GRAV is ignored for the loads; it still converts weights to masses).
 ///  - Units: F T² / L (mass), node-index order (0-based, deck node number − 1).

@@ -1,14 +1,17 @@
-// Tests of fluids, weights, buoyancy, masses and flow velocities (physics/environment.h).
+// Tests of fluids, weights, buoyancy, masses and flow velocities (model/environment.h).
 
-#include "seadyn/physics/environment.h"
+#include "seadyn/model/environment.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-namespace seadyn::physics {
+namespace seadyn::model {
 namespace {
+
+using physics::CircleArea;
+using physics::MaterialLaw;
 
 constexpr double kPi = 3.14159265358979323846;
 // Table 8-1's units (in, lb, s): seawater 0.037 lb/in^3, air 0.0765 lb/ft^3.
@@ -200,4 +203,4 @@ TEST(EnvironmentFlow, UniformAndUserFields) {
 }
 
 }  // namespace
-}  // namespace seadyn::physics
+}  // namespace seadyn::model

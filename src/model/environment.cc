@@ -1,16 +1,27 @@
 // Fluids, weights, buoyancy, masses and flow velocities (see environment.h for the readings).
 
-#include "seadyn/physics/environment.h"
+#include "seadyn/model/environment.h"
 
 #include <cmath>
 #include <limits>
 
-namespace seadyn::physics {
+namespace seadyn::model {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using physics::CircleArea;
+using physics::DragCoefficientModel;
+using physics::DragShape;
+using physics::FixedSegmentDrag;
+using physics::SegmentDrag;
+using physics::SphereBodyDrag;
+using physics::SphereDrag;
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double Gravity(const model::Model& model) { return model.flags.gravity.acceleration; }
+double GravityAcceleration(const Model& model) { return model.flags.gravity.acceleration; }
 
 bool HasFluid(const model::Model& model, int index) {
   return index >= 0 && index < static_cast<int>(model.fluids.size());
@@ -25,7 +36,7 @@ FluidState FluidOf(const model::Model& model, int index) {
   s.index = index;
   s.specific_weight = f.specific_weight;
   s.viscosity = f.viscosity;
-  const double g = Gravity(model);
+  const double g = GravityAcceleration(model);
   s.density = g != 0.0 ? f.specific_weight / g : 0.0;
   return s;
 }
@@ -56,8 +67,6 @@ double SpecificWeight(const model::Model& model, int index) {
                                 : 0.0;
 }
 
-double CircleArea(double diameter) { return kPi * diameter * diameter / 4.0; }
-
 // ---------------------------------------------------------------------------------------------
 // Lines
 
@@ -76,7 +85,7 @@ Eigen::Vector3d ElementGravityLoad(const model::Model& model, const model::Eleme
 }
 
 double LineMassPerLength(const model::Model& model, const model::Material& material) {
-  const double g = Gravity(model);
+  const double g = GravityAcceleration(model);
   if (g == 0.0) return 0.0;
   return (material.weight +
           SpecificWeight(model, material.fluid_index) * CircleArea(material.diameter)) /
@@ -110,7 +119,7 @@ Eigen::Vector3d BodyGravityLoad(const model::Model& model, const model::Body& bo
 }
 
 double BodyMass(const model::Model& model, const model::Body& body) {
-  const double g = Gravity(model);
+  const double g = GravityAcceleration(model);
   if (g == 0.0) return 0.0;
   return (SpecificWeight(model, body.fluid_index) * BodyVolume(body) - body.buoyancy) / g;
 }
@@ -165,4 +174,66 @@ bool FlowVelocity(const model::FlowField& field, const Eigen::Vector3d& p, doubl
   return CheckFlowField(field, nullptr, why);
 }
 
-}  // namespace seadyn::physics
+// ---------------------------------------------------------------------------------------------
+// Drag on bodies
+
+bool BodyDrag(const Body& body, const Vector3d& axis, const Vector3d& velocity,
+              const FluidState& fluid, DragCoefficientModel* coefficients, Vector3d* force,
+              Matrix3d* d_force_d_velocity, std::string* why) {
+  force->setZero();
+  d_force_d_velocity->setZero();
+  if (body.cylinder()) {
+    SegmentDrag s;
+    if (!FixedSegmentDrag(axis, body.length, velocity, body.diameter, fluid, DragShape::kCylinder,
+                          body.drag_code, coefficients, &s, why)) {
+      return false;
+    }
+    *force = s.force;
+    *d_force_d_velocity = s.d_force_d_velocity;
+    return true;
+  }
+  SphereDrag s;
+  if (!SphereBodyDrag(velocity, body.diameter, fluid, body.drag_code, coefficients, &s, why)) {
+    return false;
+  }
+  *force = s.force;
+  *d_force_d_velocity = s.d_force_d_velocity;
+  return true;
+}
+
+std::array<int, 2> CylinderAxisElements(const Model& model, NodeId node) {
+  std::array<int, 2> found{-1, -1};
+  int count = 0;
+  for (int e = 0; e < model.element_count() && count < 2; ++e) {
+    const Element& el = model.elements[static_cast<std::size_t>(e)];
+    if (el.nodes[0] == node || el.nodes[1] == node) found[static_cast<std::size_t>(count++)] = e;
+  }
+  return found;
+}
+
+Vector3d CylinderAxis(const Model& model, const Eigen::VectorXd& positions,
+                      const std::array<int, 2>& elements) {
+  Vector3d sum = Vector3d::Zero();
+  bool first = true;
+  Vector3d u1 = Vector3d::Zero();
+  for (int e : elements) {
+    if (e < 0) continue;
+    const Element& el = model.elements[static_cast<std::size_t>(e)];
+    const Vector3d d = positions.segment<3>(3 * el.nodes[1].index()) -
+                       positions.segment<3>(3 * el.nodes[0].index());
+    const double l = d.norm();
+    if (l <= 0.0) continue;
+    Vector3d u = d / l;
+    if (first) {
+      u1 = u;
+      first = false;
+    } else if (u.dot(u1) < 0.0) {
+      u = -u;  // the two elements' node orders may disagree: only the line matters
+    }
+    sum += u;
+  }
+  const double n = sum.norm();
+  return n > 0.0 ? Vector3d(sum / n) : Vector3d::Zero();
+}
+
+}  // namespace seadyn::model
