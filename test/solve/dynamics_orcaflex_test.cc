@@ -1,11 +1,11 @@
-// Issue 4 acceptance, OrcaFlex chain: the three chain moorings of
-// shared/reference/orcaflex-chain under the fairlead heave A1 (2 m) and A2 (5 m), period 10 s,
-// added mass normal to the line (MassMatrixKind::kLumpedBlock; the reference README's
+// The OrcaFlex chain: the three chain moorings of the OrcaFlex reference data in
+// test/solve/reference/orcaflex-chain under the fairlead heave A1 (2 m) and A2 (5 m), period
+// 10 s, added mass normal to the line (MassMatrixKind::kLumpedBlock; the reference README's
 // tangential C_A is 0): the maximum and minimum fairlead tensions over OrcaFlex's 20 s within
 // 3 % of OrcaFlex's.
-//  - With the issue's model (the seabed a rigid bottom limit, C_N 1.37 and C_T 2.01 about d,
-//    user drag model DRAG 1): met for A1 at all three depths; A2 is printed and only
-//    sanity-checked (see below).
+//  - With the reference README's model (the seabed a rigid bottom limit, C_N 1.37 and C_T 2.01
+//    about d, user drag model DRAG 1): met for A1 at all three depths; A2 is printed and only
+//    sanity-checked (see below; doc/known-issues.md).
 //  - With the reference's own model (ReferenceModelWithinThreePercent: the seabed elastic and
 //    frictional, OrcaFlex's chain drag): met for A1 and A2 at all three depths.
 // The fairlead tension is the force the line applies to the fairlead (the reaction at the
@@ -17,7 +17,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -48,30 +47,16 @@ std::string ReferencePath(const ChainCase& c, const char* motion) {
 
 /// Runs DEAD then the DYN from −10 s to 20 s and takes the fairlead tension extremes over
 /// [0, 20] s (the reaction at the fairlead after every step).
-/// Variations of the model for the A2 study: HHT α (`alpha`, with γ = 1/2 − α and
-/// β = (1 − α)²/4), the chain's Kelvin axial damping CA1 (MATE word 11, F T), the seabed limit
-/// release factor.
+/// A variation of the integrator: HHT α (`alpha`, with γ = 1/2 − α and β = (1 − α)²/4).
 struct Variant {
   double alpha = 0.0;
-  double ca1 = 0.0;
-  const char* drag = nullptr;  ///< "CN,CT" in place of 1.37,2.01 (DRAG 1 words 2-3)
 };
 
 Extremes RunChain(const ChainCase& c, double amplitude, DynamicMethod method, double dt,
                   const Variant& var = {}, const orcaflex::ChainModel& model = {}) {
   Extremes out;
   const char* solu = method == DynamicMethod::kDim ? "SOLU,DIM" : "SOLU,RFB,,1e-4,-1e-5,W13,30";
-  std::string text = ChainDeck(c, amplitude, solu, dt, 20.0, 0.1, model);
-  const char* drag = var.drag != nullptr ? var.drag : std::getenv("A2_DRAG");
-  if (drag != nullptr) {  // the study: "CN,CT" in place of 1.37,2.01
-    const std::size_t p = text.find("DRAG\n1,1.37,2.01");
-    if (p != std::string::npos) text.replace(p, 16, std::string("DRAG\n1,") + drag);
-  }
-  if (var.ca1 > 0.0) {
-    // MATE record 1 ends with STR(1) = 1 (word 10): CA1 is word 11.
-    const std::size_t p = text.find("\nDRAG");
-    text.insert(p, "," + std::to_string(var.ca1));
-  }
+  const std::string text = ChainDeck(c, amplitude, solu, dt, 20.0, 0.1, model);
   auto cs = Load(text);
   if (!cs->built) return out;
   StaticContext sctx;
@@ -134,7 +119,7 @@ TEST(DynamicsOrcaflex, FairleadTensionExtremesWithinThreePercent) {
           EXPECT_NEAR(e.max_kn / ref_max, 1.0, 0.03) << c.name << " " << motion;
           EXPECT_NEAR(e.min_kn / ref_min, 1.0, 0.03) << c.name << " " << motion;
         } else {
-          // A2 (5 m) with the issue's model: not within 3 % (the range comes out wider than
+          // A2 (5 m) with the README model: not within 3 % (the range comes out wider than
           // OrcaFlex's: lower minimum, higher maximum; the frictionless grounded chain goes
           // slack near the bottom of the heave and snaps). ReferenceModelWithinThreePercent
           // meets it with the reference's own seabed and drag. Only sanity is asserted here.
@@ -149,15 +134,15 @@ TEST(DynamicsOrcaflex, FairleadTensionExtremesWithinThreePercent) {
 
 // The reference's own model: the seabed elastic and frictional as OrcaFlex's is (LIMI words
 // 6 to 9 with the parameters of MoorDyn's replica of this case, orcaflex::kMoordynSeabed),
-// OrcaFlex's chain drag (orcaflex::kOrcaflexDrag: C_N 1.333, C_T 0.639 about d; the issue's
-// 2.01 is MoorDyn's convention), 2.5 m elements (4 times MoorDyn's segment count), a 30 s
-// run-in (10 s ramp, then 20 s at full amplitude: with the issue's 10 s the window still
+// OrcaFlex's chain drag (orcaflex::kOrcaflexDrag: C_N 1.333, C_T 0.639 about d; the reference
+// README's 2.01 is MoorDyn's convention), 2.5 m elements (4 times MoorDyn's segment count), a
+// 30 s run-in (10 s ramp, then 20 s at full amplitude: with a 10 s run-in the window still
 // holds the start transient, 1137.6 kN at t = 0 against a periodic 1106.3 at 10 s and 20 s
 // in WD0050 A1), Δt 0.05 s. Every extreme, A1 and A2 at all three depths, within 3 % of
 // OrcaFlex's. The element length is what the 50 m A2 minimum needs: the chain, grounded part
 // included, goes nearly slack at the bottom of the heave, and that minimum converges slowly
-// (340 / 354 / 366 / 375 / 377 kN at 82 / 123 / 164 / 246 / 328 elements, against OrcaFlex's
-// 368); every other extreme moves by less than 1 % from 5 m elements to 2.5 m.
+// with the mesh (doc/validation.md); every other extreme moves by less than 1 % from 5 m
+// elements to 2.5 m.
 /// The reference's model (above) of case `c`: 2.5 m elements.
 orcaflex::ChainModel ReferenceModel(const ChainCase& c) {
   orcaflex::ChainModel model;
@@ -225,7 +210,7 @@ TEST(DynamicsOrcaflex, MoordynDefaultSeabedRuns) {
 }
 
 TEST(DynamicsOrcaflex, BenchConfigurationIsWithinThreePercent) {
-  // The configuration test/bench/dynamics_bench.cc times for the issue's speed target (the
+  // The configuration test/bench/dynamics_bench.cc times for its speed figure (the
   // iterated Newmark at Δt 0.1 s with HHT α −0.05): A1's fairlead extremes within 3 % too, so
   // the speed is measured at the required accuracy.
   for (const ChainCase& c : kChainCases) {
@@ -233,67 +218,13 @@ TEST(DynamicsOrcaflex, BenchConfigurationIsWithinThreePercent) {
     ASSERT_TRUE(orcaflex::ReadReference(ReferencePath(c, "A1"), &t, &ref));
     const double ref_min = *std::min_element(ref.begin(), ref.end());
     const double ref_max = *std::max_element(ref.begin(), ref.end());
-    const Extremes e = RunChain(c, 2.0, DynamicMethod::kNewmarkIterated, 0.1, {-0.05, 0.0});
+    const Extremes e = RunChain(c, 2.0, DynamicMethod::kNewmarkIterated, 0.1, {-0.05});
     ASSERT_TRUE(e.ok) << c.name;
     std::printf("%-7s A1 NEWMARK dt 0.1 alpha -0.05: min %+6.2f%% max %+6.2f%% (%d steps)\n",
                 c.name, 100.0 * (e.min_kn / ref_min - 1.0), 100.0 * (e.max_kn / ref_max - 1.0),
                 e.steps);
     EXPECT_NEAR(e.max_kn / ref_max, 1.0, 0.03) << c.name;
     EXPECT_NEAR(e.min_kn / ref_min, 1.0, 0.03) << c.name;
-  }
-}
-
-// The A2 study (run with --gtest_also_run_disabled_tests; CA1=<F T> adds the damped row; the
-// README's "OrcaFlex A2" table has the full set of figures, session 4):
-// WD0050 A2 under numerical and damping variations, min / max fairlead tension (kN) against
-// OrcaFlex's 368.4 / 1563.7: Δt 0.05 8.5 / 1758; Δt 0.01 8.6 / 1832; HHT α −0.3 9.0 / 1657;
-// Kelvin CA1 1.6e7 N·s (critical for a 10 m segment) 99 / 1646. The whole chain, grounded
-// part included, goes nearly slack at the bottom of the heave and the frictionless grounded
-// chain snaps; the minimum is not mesh-converged (5.2 at 82 elements, 126 at 164).
-// The drag: A1 hardly depends on it, A2 does. OrcaFlex's own chain line type for this line
-// (bar 0.14 m: normal 2.4 on d, axial 1.15 on an axial drag diameter d/π) is C_N 1.333 and
-// C_T 0.639 about 0.252 m; the last row runs it at every depth (600 m comes within 3 %).
-TEST(DynamicsOrcaflex, DISABLED_A2Study) {
-  const ChainCase& c = kChainCases[0];
-  std::vector<double> t, ref;
-  ASSERT_TRUE(orcaflex::ReadReference(ReferencePath(c, "A2"), &t, &ref));
-  const double ref_min = *std::min_element(ref.begin(), ref.end());
-  const double ref_max = *std::max_element(ref.begin(), ref.end());
-  struct Row {
-    const char* name;
-    DynamicMethod method;
-    double dt;
-    Variant var;
-  };
-  const double ca1 = std::getenv("CA1") ? std::atof(std::getenv("CA1")) : 0.0;
-  const Row rows[] = {
-      {"NM dt0.05", DynamicMethod::kNewmarkIterated, 0.05, {}},
-      {"NM dt0.01", DynamicMethod::kNewmarkIterated, 0.01, {}},
-      {"NM a-0.05", DynamicMethod::kNewmarkIterated, 0.05, {-0.05, 0.0}},
-      {"NM a-0.3", DynamicMethod::kNewmarkIterated, 0.05, {-0.3, 0.0}},
-      {"NM ca1", DynamicMethod::kNewmarkIterated, 0.05, {0.0, ca1}},
-  };
-  for (const Row& row : rows) {
-    if (row.var.ca1 == 0.0 && std::string(row.name) == "NM ca1") continue;
-    const Extremes e = RunChain(c, 5.0, row.method, row.dt, row.var);
-    std::printf("%-10s min %8.1f (OF %6.1f) max %8.1f (OF %6.1f) steps %d\n", row.name, e.min_kn,
-                ref_min, e.max_kn, ref_max, e.steps);
-  }
-  // OrcaFlex's chain coefficients at every depth and motion.
-  for (const ChainCase& cc : kChainCases) {
-    for (const auto& [motion, amplitude] :
-         {std::pair<const char*, double>{"A1", 2.0}, {"A2", 5.0}}) {
-      std::vector<double> tt, rr;
-      ASSERT_TRUE(orcaflex::ReadReference(ReferencePath(cc, motion), &tt, &rr));
-      const double rmin = *std::min_element(rr.begin(), rr.end());
-      const double rmax = *std::max_element(rr.begin(), rr.end());
-      Variant wizard;
-      wizard.drag = "1.333,0.639";
-      const Extremes e = RunChain(cc, amplitude, DynamicMethod::kNewmarkIterated, 0.05, wizard);
-      std::printf("%s %s OrcaFlex chain drag: min %8.1f (%+6.2f%%) max %8.1f (%+6.2f%%)\n", cc.name,
-                  motion, e.min_kn, 100.0 * (e.min_kn / rmin - 1.0), e.max_kn,
-                  100.0 * (e.max_kn / rmax - 1.0));
-    }
   }
 }
 
