@@ -76,6 +76,12 @@ set(SEADYN_CORE_SOURCES
   src/analysis/inventory.cc
   src/analysis/check.cc
   src/analysis/mode.cc
+  src/analysis/analysis.cc
+  src/analysis/static_analysis.cc
+  src/analysis/tsss_analysis.cc
+  src/analysis/dyn_analysis.cc
+  src/analysis/mode_analysis.cc
+  src/analysis/chek_analysis.cc
   src/run/check.cc
   src/run/echo.cc
   src/run/restart_file.cc

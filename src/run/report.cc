@@ -38,9 +38,10 @@ std::string Heading(const AnalysisResult& a, std::size_t number) {
   }
   out += std::string(solve::ToString(a.status)) + ", " + std::to_string(a.iterations) +
          " iterations, residual " + Num(a.residual) + "\n";
-  if (!a.integrator.empty()) {
-    out += "   integrator " + a.integrator + ": " + std::to_string(a.steps) +
-           " time steps, step from " + Num(a.min_dt) + " to " + Num(a.max_dt) + "\n";
+  const analysis::TimeDomainDetail* td = a.time_domain();
+  if (td != nullptr && !td->integrator.empty()) {
+    out += "   integrator " + td->integrator + ": " + std::to_string(td->steps) +
+           " time steps, step from " + Num(td->min_dt) + " to " + Num(td->max_dt) + "\n";
   }
   if (a.model) {
     out += "   model grown by payout: " + std::to_string(a.model->node_count()) + " nodes, " +
@@ -119,10 +120,14 @@ std::string Report(const CheckedDeck& checked, const RunResult& result, const st
       if (m != nullptr) {
         for (std::size_t f = 0; f < a.frames.size(); ++f) out += FrameText(*m, a, f);
       }
-      if (!a.mode_report.empty()) out += "\n" + a.mode_report;
-      if (!a.mode_file.empty()) out += "   mode shapes written to " + a.mode_file + "\n";
-      if (!a.check_table.empty()) out += "\n" + a.check_table;
-      if (!a.inventory_listing.empty()) out += "\n" + a.inventory_listing;
+      if (const analysis::ModeDetail* md = a.mode()) {
+        if (!md->report.empty()) out += "\n" + md->report;
+        if (!md->file.empty()) out += "   mode shapes written to " + md->file + "\n";
+      }
+      if (const analysis::CheckDetail* cd = a.check()) {
+        if (!cd->table.empty()) out += "\n" + cd->table;
+        if (!cd->inventory_listing.empty()) out += "\n" + cd->inventory_listing;
+      }
       if (a.saved_file > 0 && !a.saved_records.empty()) {
         out += "\n   SAVED on restart file " + std::string(a.saved_file < 10 ? "0" : "") +
                std::to_string(a.saved_file) + ", record";

@@ -171,17 +171,19 @@ Json AnalysisJson(const model::Model* m, const AnalysisResult& a) {
   j["line"] = a.pos.line;
   if (a.restarted) j["restarted"] = true;
   if (a.skipped) j["skipped"] = true;
-  if (!a.integrator.empty()) {
-    j["integrator"] = a.integrator;
-    j["steps"] = a.steps;
-    j["min_dt"] = Number(a.min_dt);
-    j["max_dt"] = Number(a.max_dt);
+  const analysis::TimeDomainDetail* td = a.time_domain();
+  if (td != nullptr && !td->integrator.empty()) {
+    j["integrator"] = td->integrator;
+    j["steps"] = td->steps;
+    j["min_dt"] = Number(td->min_dt);
+    j["max_dt"] = Number(td->max_dt);
   }
   if (a.model) {
     j["nodes"] = a.model->node_count();
     j["elements"] = a.model->element_count();
   }
-  if (!a.mode_file.empty()) j["mode_file"] = a.mode_file;
+  const analysis::ModeDetail* md = a.mode();
+  if (md != nullptr && !md->file.empty()) j["mode_file"] = md->file;
   if (a.saved_file > 0) {
     Json saved;
     saved["file"] = a.saved_file;
@@ -195,12 +197,16 @@ Json AnalysisJson(const model::Model* m, const AnalysisResult& a) {
   j["frames"] = std::move(frames);
   if (a.type == deck::SaoType::kMode && !a.failed()) {
     Json modes = Json::array();
-    for (const analysis::Mode& mode : a.modes) modes.push_back(ModeJson(m, mode));
+    if (md != nullptr) {
+      for (const analysis::Mode& mode : md->modes) modes.push_back(ModeJson(m, mode));
+    }
     j["modes"] = std::move(modes);
   }
   if (a.type == deck::SaoType::kChek && !a.failed()) {
     Json checks = Json::array();
-    for (const analysis::ComponentCheck& c : a.checks) checks.push_back(CheckJson(c));
+    if (const analysis::CheckDetail* cd = a.check()) {
+      for (const analysis::ComponentCheck& c : cd->checks) checks.push_back(CheckJson(c));
+    }
     j["checks"] = std::move(checks);
   }
   return j;

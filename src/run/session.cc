@@ -6,12 +6,11 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <utility>
+#include <variant>
 
 #include "seadyn/run/restart_file.h"
-#include "seadyn/solve/tsss.h"
 
 namespace seadyn::run {
 
@@ -29,31 +28,7 @@ std::string Code2(int code) {
   return buf;
 }
 
-/// Moves a DYN or TSSS result's frames (the frame time is the solver's load factor, i.e. T),
-/// grown model, restart points and final state into the session's analysis result.
-template <class TimeDomainResult>
-void TakeTimeDomainResult(TimeDomainResult* r, AnalysisResult* a, model::State* next,
-                          std::vector<model::State>* restart_points) {
-  a->frames.reserve(r->frames.size());
-  for (solve::Frame& f : r->frames) {
-    Frame frame;
-    frame.state = std::move(f.state);
-    frame.state.time = f.load_factor;
-    frame.reactions = std::move(f.reactions);
-    a->frames.push_back(std::move(frame));
-  }
-  if (r->grown_model) a->model = std::make_shared<const model::Model>(std::move(*r->grown_model));
-  *restart_points = std::move(r->restart_points);
-  *next = std::move(r->state);
-}
-
 std::string Line(const deck::RawRecord& raw) { return "line " + std::to_string(raw.pos.line); }
-
-/// "DEAD subanalysis (line 20)".
-std::string SaoName(const deck::Sao& sao) {
-  return std::string(deck::Keyword(sao.type)) + " subanalysis (line " +
-         std::to_string(sao.pos.line) + ")";
-}
 
 std::optional<deck::SolutionMethod> MethodOf(const deck::Sao& sao) {
   if (sao.type == deck::SaoType::kMode || sao.type == deck::SaoType::kChek) return std::nullopt;
@@ -87,6 +62,20 @@ struct Fatal {
   std::string message;
 };
 
+/// A time-domain analysis's progress on the session's reporter.
+class ReporterObserver : public analysis::ProgressObserver {
+ public:
+  explicit ReporterObserver(ProgressReporter* reporter) : reporter_(reporter) {}
+  void Begin(const std::string& label, double start, double end) override {
+    reporter_->Begin(label, start, end);
+  }
+  bool Update(double time, double end) override { return reporter_->Update(time, end); }
+  void End(double time) override { reporter_->End(time); }
+
+ private:
+  ProgressReporter* reporter_;
+};
+
 class Session {
  public:
   Session(const CheckedDeck& checked, const SessionOptions& options)
@@ -118,25 +107,11 @@ class Session {
                         const deck::ProblemDefinition* definition, const deck::Sao& sao,
                         int sao_index, bool continued, const std::string& title,
                         const Origin& model_origin, const Origin& sao_origin, model::State* state);
-  /// The solvers: fill `a` (status, messages, frames, ...) and `*next` (the State after).
-  void RunStatic(const model::Model& model, const deck::Sao& sao, bool continued,
-                 const model::State& start, AnalysisResult* a, model::State* next);
-  void RunDynamic(const model::Model& model, const deck::Sao& sao, bool continued,
-                  const model::State& start, AnalysisResult* a, model::State* next,
-                  std::vector<model::State>* restart_points);
-  void RunTsss(const model::Model& model, const deck::Sao& sao, bool continued,
-               const model::State& start, AnalysisResult* a, model::State* next,
-               std::vector<model::State>* restart_points);
-  void RunMode(const model::Model& model, const deck::Sao& sao, const model::State& start,
-               AnalysisResult* a, model::State* next);
-  void RunCheck(const model::Model& model, const deck::Sao& sao, const model::State& start,
-                AnalysisResult* a, model::State* next);
+  /// The context of the analysis of an SAO (`continued`: the SAO the REST record continues).
+  analysis::AnalysisContext ContextFor(const deck::ProblemDefinition* definition, bool continued);
   /// The growth to store with a state of `model` (its node and element lists when it is not
   /// the model rebuilt from the deck).
   std::optional<SavedState::Growth> GrowthOf(const model::Model* model) const;
-  std::vector<std::string> Unsupported(const model::Model& model,
-                                       const deck::ProblemDefinition* definition,
-                                       const deck::Sao& sao) const;
   /// Saves the SAO's restart records: `points` (a DYN's restart points, each with the growth
   /// of the model whose sizes it has: `before` or `after` the SAO), or every n-th frame.
   void Save(const deck::Sao& sao, const std::string& title, const Origin& model_origin,
@@ -540,57 +515,29 @@ void Session::RunProblem(std::size_t index, ProblemResult* out) {
   }
 }
 
-std::vector<std::string> Session::Unsupported(const model::Model& model,
-                                              const deck::ProblemDefinition* definition,
-                                              const deck::Sao& sao) const {
-  std::vector<std::string> why;
-  constexpr const char* kLater = " not supported yet (a later issue)";
-  switch (sao.type) {
-    case deck::SaoType::kDead:
-    case deck::SaoType::kLive:
-    case deck::SaoType::kDyn:
-    case deck::SaoType::kTsss:
-      break;
-    case deck::SaoType::kMode:
-    case deck::SaoType::kChek:
-      return why;  // their solvers name what they cannot do
-    default:
-      why.push_back(SaoName(sao) + ":" + kLater +
-                    ": this version runs DEAD, LIVE, TSSS, DYN, MODE and CHEK");
-      return why;
-  }
-  if (definition != nullptr) {
-    for (const deck::ShipRecord& s : definition->ship) {
-      why.push_back("SHIP record " + std::to_string(s.ordinal) + " (" + Line(s.raw) +
-                    "): ships are" + kLater);
+analysis::AnalysisContext Session::ContextFor(const deck::ProblemDefinition* definition,
+                                              bool continued) {
+  analysis::AnalysisContext context;
+  context.diags = options_.diags;
+  context.definition = definition;
+  if (continued) {
+    analysis::Continuation c;
+    if (continued_rest_ != nullptr && continued_rest_->type == deck::RestartType::kDyn) {
+      c.time_step = continued_rest_->time_step;
+      c.beta = continued_rest_->beta;
     }
-  } else if (!model.ships.empty()) {
-    why.push_back("SHIP records: ships are" + std::string(kLater));
+    context.continuation = c;
   }
-  if (sao.surf) {
-    why.push_back("SURF record (" + Line(sao.surf->raw) + "): surface currents are" + kLater);
-  }
-  if (sao.wind) {
-    why.push_back("WIND record (" + Line(sao.wind->raw) + "): surface winds are" + kLater);
-  }
-  if (sao.step && (sao.step->heading_increment != 0.0 || sao.step->heading_total != 0.0)) {
-    why.push_back("STEP record (" + Line(sao.step->raw) +
-                  "), words 4-5 (HEDINC, HEDEND): heading sweeps are" + kLater);
-  }
-  // Strumming: drag amplification on the STRU strings, computed in LIVE when CEPS != 0
-  // (SOLU word 10, default 0.0001; DEAD has no flow, so no drag to amplify).
-  const double ceps = sao.solu ? sao.solu->ceps : 0.0001;
-  if (sao.type == deck::SaoType::kLive && ceps != 0.0 && !model.strum_strings.empty()) {
-    std::string rec = "STRU records";
-    if (definition != nullptr && !definition->stru.empty()) {
-      rec = "STRU record " + std::to_string(definition->stru.front().ordinal) + " (" +
-            Line(definition->stru.front().raw) + ")";
-    }
-    why.push_back(rec + ": strumming (drag amplification) is" + kLater + ": this LIVE has " +
-                  "CEPS (SOLU word 10) = " + Num(ceps) + (sao.solu ? "" : " (the default)") +
-                  "; give CEPS = 0 to run it without");
-  }
-  return why;
+  context.previous = previous_type_;
+  context.mode_file = [this] {
+    ++mode_files_;
+    const std::string name = mode_files_ == 1 ? std::string("modes.txt")
+                                              : "modes_" + std::to_string(mode_files_) + ".txt";
+    if (options_.output_dir.empty()) return std::string();
+    return (std::filesystem::path(options_.output_dir) / name).string();
+  };
+  context.solve_static = options_.solve_static;
+  return context;
 }
 
 AnalysisResult Session::RunSao(std::shared_ptr<const model::Model>* current,
@@ -599,41 +546,44 @@ AnalysisResult Session::RunSao(std::shared_ptr<const model::Model>* current,
                                const Origin& model_origin, const Origin& sao_origin,
                                model::State* state) {
   const std::shared_ptr<const model::Model> before = *current;
-  const model::Model& model = *before;
   AnalysisResult a;
   a.type = sao.type;
   a.method = MethodOf(sao);
   a.sao_index = sao_index;
   a.pos = sao.pos;
   a.start = *state;
-  a.messages = Unsupported(model, definition, sao);
+  const std::unique_ptr<analysis::Analysis> analysis = analysis::MakeAnalysis(sao.type);
+  if (!analysis) {
+    a.messages.push_back(analysis::NoAnalysisMessage(sao));
+    a.status = AnalysisStatus::kFailed;
+    return a;
+  }
+  ProgressReporter reporter(options_.progress, options_.progress_style, options_.clock);
+  ReporterObserver observer(&reporter);
+  analysis::AnalysisContext context = ContextFor(definition, continued);
+  context.progress = &observer;
+  const analysis::AnalysisInput input{*before, sao, a.start, context};
+  a.messages = analysis->Unsupported(input);
   if (!a.messages.empty()) {
     a.status = AnalysisStatus::kFailed;
     return a;
   }
   model::State next = *state;
   std::vector<model::State> restart_points;
-  const bool dynamic = deck::IsTimeDomain(sao.type);
   try {
-    switch (sao.type) {
-      case deck::SaoType::kDyn:
-        RunDynamic(model, sao, continued, *state, &a, &next, &restart_points);
-        break;
-      case deck::SaoType::kTsss:
-        RunTsss(model, sao, continued, *state, &a, &next, &restart_points);
-        break;
-      case deck::SaoType::kMode:
-        RunMode(model, sao, *state, &a, &next);
-        break;
-      case deck::SaoType::kChek:
-        RunCheck(model, sao, *state, &a, &next);
-        break;
-      default:
-        RunStatic(model, sao, continued, *state, &a, &next);
-        break;
+    analysis::AnalysisOutput out = analysis->Run(input);
+    static_cast<analysis::AnalysisSummary&>(a) = std::move(out.summary);
+    a.frames = std::move(out.frames);
+    next = std::move(out.state);
+    if (auto* td = std::get_if<analysis::TimeDomainDetail>(&out.detail)) {
+      restart_points = std::move(td->restart_points);
+      td->restart_points.clear();
+      a.model = std::move(td->grown_model);
+      td->grown_model.reset();
     }
+    a.detail = std::move(out.detail);
   } catch (const std::exception& e) {
-    // The solvers never throw; this is the last line of defence against a crash.
+    // The analyses never throw; this is the last line of defence against a crash.
     a.frames.clear();
     a.status = AnalysisStatus::kFailed;
     a.messages.push_back(std::string("internal error in the solver: ") + e.what());
@@ -653,147 +603,10 @@ AnalysisResult Session::RunSao(std::shared_ptr<const model::Model>* current,
   }
   *state = std::move(next);
   if (a.model) *current = a.model;
+  const bool dynamic = deck::IsTimeDomain(sao.type);
   Save(sao, title, model_origin, sao_origin, dynamic ? &restart_points : nullptr, before.get(),
        current->get(), &a);
   return a;
-}
-
-void Session::RunStatic(const model::Model& model, const deck::Sao& sao, bool continued,
-                        const model::State& start, AnalysisResult* a, model::State* next) {
-  solve::StaticContext context;
-  context.diags = options_.diags;
-  context.user_models = model.user_models.get();  // DRAG, CURU expressions (may be null)
-  // A continued DEAD or LIVE resumes at its restart record's load factor.
-  if (continued && start.time > 0.0 && start.time < 1.0) context.start_load_factor = start.time;
-  solve::StaticResult r = options_.solve_static(model, sao, context, start);
-  a->status = r.summary.status;
-  a->messages = std::move(r.summary.messages);
-  a->iterations = r.summary.iterations;
-  a->residual = r.summary.residual;
-  a->frames.reserve(r.frames.size());
-  for (solve::Frame& f : r.frames) {
-    Frame frame;
-    frame.state = std::move(f.state);
-    frame.state.time = f.load_factor;
-    frame.reactions = std::move(f.reactions);
-    a->frames.push_back(std::move(frame));
-  }
-  *next = std::move(r.state);
-}
-
-void Session::RunDynamic(const model::Model& model, const deck::Sao& sao, bool continued,
-                         const model::State& start, AnalysisResult* a, model::State* next,
-                         std::vector<model::State>* restart_points) {
-  solve::DynamicContext context;
-  context.diags = options_.diags;
-  context.user_models = model.user_models.get();
-  const bool continuation =
-      continued && continued_rest_ != nullptr && continued_rest_->type == deck::RestartType::kDyn;
-  context.continuation = continuation;
-  solve::DynamicOptions options = solve::DynamicOptions::FromSao(sao);
-  model::State from = start;
-  if (continuation) {
-    const deck::RestartRecord& rr = *continued_rest_;
-    // BETNEW of the REST record counts as given (FromSao only sees the TIME record's words).
-    if (rr.beta != 0.0) {
-      options.beta = rr.beta;
-      options.beta_given = true;
-    }
-    // A new DTT replaces the saved step control's step (reading: DTT is the step from here).
-    if (rr.time_step > 0.0) {
-      from.step_control.time_step = rr.time_step;
-      from.step_control.time_step_limit = rr.time_step;
-    }
-  }
-  ProgressReporter reporter(options_.progress, options_.progress_style, options_.clock);
-  const std::string label = "DYN (line " + std::to_string(sao.pos.line) + ")";
-  reporter.Begin(label, continuation ? start.time : options.t0, options.tmax);
-  context.progress = [&reporter](double t, double tmax) { return reporter.Update(t, tmax); };
-  solve::DynamicResult r = solve::SolveDynamic(model, sao, options, context, std::move(from));
-  reporter.End(r.state.time);
-  a->status = r.summary.status;
-  a->messages = std::move(r.summary.messages);
-  a->iterations = r.summary.iterations;
-  a->residual = r.summary.residual;
-  a->integrator = std::string(solve::ToString(r.method));
-  a->steps = r.steps;
-  a->min_dt = r.min_dt;
-  a->max_dt = r.max_dt;
-  TakeTimeDomainResult(&r, a, next, restart_points);
-}
-
-void Session::RunTsss(const model::Model& model, const deck::Sao& sao, bool continued,
-                      const model::State& start, AnalysisResult* a, model::State* next,
-                      std::vector<model::State>* restart_points) {
-  solve::StaticContext context;
-  context.diags = options_.diags;
-  context.user_models = model.user_models.get();
-  // REST TYPE LIVE of a record a TSSS saved continues that TSSS at the record's time.
-  context.continuation = continued;
-  ProgressReporter reporter(options_.progress, options_.progress_style, options_.clock);
-  const double t0 = continued ? start.time : (sao.time ? sao.time->t0 : 0.0);
-  const double tmax = sao.time ? sao.time->tmax : t0;
-  // SolveTsss has no progress callback: the start and the end are reported.
-  reporter.Begin("TSSS (line " + std::to_string(sao.pos.line) + ")", t0, tmax);
-  solve::TsssResult r = solve::SolveTsss(model, sao, context, start);
-  reporter.End(r.state.time);
-  a->status = r.summary.status;
-  a->messages = std::move(r.summary.messages);
-  a->iterations = r.summary.iterations;
-  a->residual = r.summary.residual;
-  a->steps = r.steps;
-  TakeTimeDomainResult(&r, a, next, restart_points);
-}
-
-void Session::RunMode(const model::Model& model, const deck::Sao& sao, const model::State& start,
-                      AnalysisResult* a, model::State* next) {
-  analysis::ModeContext context;
-  context.diags = options_.diags;
-  context.user_models = model.user_models.get();
-  analysis::ModeResult r = analysis::SolveModes(model, sao, context, start);
-  a->status = r.summary.status;
-  a->messages = std::move(r.summary.messages);
-  a->iterations = r.summary.iterations;
-  a->residual = r.summary.residual;
-  if (a->failed()) return;
-  a->mode_report = analysis::FormatModeReport(model, r);
-  a->mode_print_count = r.print_count;
-  if (r.write_file) {
-    ++mode_files_;
-    const std::string name = mode_files_ == 1 ? std::string("modes.txt")
-                                              : "modes_" + std::to_string(mode_files_) + ".txt";
-    if (!options_.output_dir.empty()) {
-      std::string why;
-      const std::string path = (std::filesystem::path(options_.output_dir) / name).string();
-      std::ofstream out(path, std::ios::binary | std::ios::trunc);
-      out << analysis::FormatModeShapeFile(model, r);
-      out.close();
-      if (out) {
-        a->mode_file = path;
-      } else {
-        a->messages.push_back("MSOL record: cannot write the mode-shape file '" + path + "'");
-      }
-    }
-  }
-  a->modes = std::move(r.modes);
-  *next = std::move(r.state);
-}
-
-void Session::RunCheck(const model::Model& model, const deck::Sao& sao, const model::State& start,
-                       AnalysisResult* a, model::State* next) {
-  analysis::CheckContext context;
-  context.diags = options_.diags;
-  context.previous = previous_type_;
-  analysis::CheckResult r = analysis::RunChecks(model, sao, context, start);
-  a->status = r.summary.status;
-  a->messages = std::move(r.summary.messages);
-  a->iterations = r.summary.iterations;
-  a->residual = r.summary.residual;
-  if (a->failed()) return;
-  a->check_table = analysis::CheckTable(r);
-  a->inventory_listing = std::move(r.inventory_listing);
-  a->checks = std::move(r.checks);
-  *next = start;
 }
 
 std::optional<SavedState::Growth> Session::GrowthOf(const model::Model* model) const {

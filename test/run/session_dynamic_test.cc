@@ -99,8 +99,9 @@ TEST(SessionDynamicTest, DynFramesProgressAndResults) {
   const AnalysisResult& dyn = p.analyses[1];
   ASSERT_EQ(dyn.status, solve::SolveStatus::kCompleted)
       << (dyn.messages.empty() ? "" : dyn.messages[0]);
-  EXPECT_EQ(dyn.integrator, "DIM");
-  EXPECT_EQ(dyn.steps, 200);
+  ASSERT_NE(dyn.time_domain(), nullptr);
+  EXPECT_EQ(dyn.time_domain()->integrator, "DIM");
+  EXPECT_EQ(dyn.time_domain()->steps, 200);
   ASSERT_EQ(dyn.frames.size(), 9U);  // 0, 0.25, ..., 2
   for (std::size_t i = 0; i < dyn.frames.size(); ++i) {
     EXPECT_NEAR(dyn.frames[i].state.time, 0.25 * static_cast<double>(i), 1e-9);
@@ -238,20 +239,23 @@ TEST(SessionDynamicTest, ModeAndChekResults) {
   ASSERT_EQ(p.analyses.size(), 3U);
   const AnalysisResult& mode = p.analyses[1];
   ASSERT_FALSE(mode.failed()) << (mode.messages.empty() ? "" : mode.messages[0]);
-  ASSERT_FALSE(mode.modes.empty());
+  ASSERT_NE(mode.mode(), nullptr);
+  ASSERT_FALSE(mode.mode()->modes.empty());
   EXPECT_TRUE(mode.frames.empty());
-  EXPECT_FALSE(mode.mode_report.empty());
+  EXPECT_FALSE(mode.mode()->report.empty());
   const AnalysisResult& chek = p.analyses[2];
   ASSERT_FALSE(chek.failed()) << (chek.messages.empty() ? "" : chek.messages[0]);
-  ASSERT_EQ(chek.checks.size(), 1U);
-  EXPECT_FALSE(chek.checks[0].skipped) << chek.checks[0].message;
+  ASSERT_NE(chek.check(), nullptr);
+  const std::vector<analysis::ComponentCheck>& checks = chek.check()->checks;
+  ASSERT_EQ(checks.size(), 1U);
+  EXPECT_FALSE(checks[0].skipped) << checks[0].message;
   const Json j = Json::parse(ResultsJson(r->result));
   const Json& m = j["problems"][0]["analyses"][1];
   EXPECT_EQ(m["type"], "MODE");
   EXPECT_EQ(m.count("method"), 0U);
-  ASSERT_EQ(m["modes"].size(), mode.modes.size());
-  EXPECT_EQ(m["modes"][0]["omega"].get<double>(), mode.modes[0].omega);
-  EXPECT_EQ(m["modes"][0]["period"].get<double>(), mode.modes[0].period);
+  ASSERT_EQ(m["modes"].size(), mode.mode()->modes.size());
+  EXPECT_EQ(m["modes"][0]["omega"].get<double>(), mode.mode()->modes[0].omega);
+  EXPECT_EQ(m["modes"][0]["period"].get<double>(), mode.mode()->modes[0].period);
   ASSERT_EQ(m["modes"][0]["shape"].size(), 5U);                          // one [x, y, z] per node
   EXPECT_EQ(m["modes"][0]["shape"][0], Json::parse("[0.0, 0.0, 0.0]"));  // node 1 fixed
   const Json& c = j["problems"][0]["analyses"][2];
@@ -259,10 +263,10 @@ TEST(SessionDynamicTest, ModeAndChekResults) {
   ASSERT_EQ(c["checks"].size(), 1U);
   EXPECT_EQ(c["checks"][0]["kind"], "LINE");
   EXPECT_EQ(c["checks"][0]["id"], 1);
-  EXPECT_EQ(c["checks"][0]["demand"].get<double>(), chek.checks[0].demand);
-  EXPECT_EQ(c["checks"][0]["adequate"], chek.checks[0].adequate);
+  EXPECT_EQ(c["checks"][0]["demand"].get<double>(), checks[0].demand);
+  EXPECT_EQ(c["checks"][0]["adequate"], checks[0].adequate);
   // The demand of a LINE request is the element's tension in the state MODE left (DEAD's).
-  EXPECT_EQ(chek.checks[0].demand, p.analyses[0].frames.back().state.tensions[0]);
+  EXPECT_EQ(checks[0].demand, p.analyses[0].frames.back().state.tensions[0]);
   const std::string report = Report(r->checked, r->result, "t.sdn");
   EXPECT_NE(report.find("COMPONENT ADEQUACY CHECK"), std::string::npos);
 }

@@ -20,18 +20,17 @@
 ///  - Then each SAO in order. The State flows from one SAO to the next (positions, tensions,
 ///    fixity: FIX/FREE persist in State::fixity; MOVE codes are restored at the end of their
 ///    SAO by the solver). KEEP is the reader's (it copies the preceding SAO's records).
-///    DEAD and LIVE run through the static solver (solve/static_solver.h), DYN through
-///    solve::SolveDynamic (solve/dynamics.h; its frames have state.time = t), MODE through
-///    analysis::SolveModes (the modes; the State's fixity changes of its FIX/FREE persist;
-///    a mode-shape file for MSOL MODEI2 < 0 is written as `modes.txt`, the second such MODE
-///    of the run as `modes_2.txt`, ..., in the output directory) and CHEK through
-///    analysis::RunChecks (the checks; the State is unchanged), TSSS through solve::SolveTsss
-///    (frames with state.time = t). A DYN or TSSS whose payout grew the model (their
-///    grown_model) leaves that model to the later SAOs of the problem (AnalysisResult::model).
-///    FREQ fails with "not supported yet (a later issue)". So do, naming the record, SURF,
-///    WIND, SHIP records in a DEAD, LIVE, TSSS or DYN,
-///    heading sweeps (STEP words 4-5) and strumming (a STRU data set with a LIVE whose CEPS,
-///    SOLU word 10, is not 0).
+///    Each SAO runs through its analysis (analysis/analysis.h: MakeAnalysis of its type):
+///    DEAD and LIVE the static solver, DYN solve::SolveDynamic (frames with state.time = t),
+///    TSSS solve::SolveTsss (likewise), MODE analysis::SolveModes (the State's fixity changes
+///    of its FIX/FREE persist; a mode-shape file for MSOL MODEI2 < 0 is written as
+///    `modes.txt`, the second such MODE of the run as `modes_2.txt`, ..., in the output
+///    directory) and CHEK analysis::RunChecks (the State is unchanged). A DYN or TSSS whose
+///    payout grew the model (TimeDomainDetail::grown_model) leaves that model to the later SAOs
+///    of the problem (AnalysisResult::model). FREQ, which has no analysis, fails with "not
+///    supported yet (a later issue)". So do, naming the record (the analyses' checks), SURF,
+///    WIND, SHIP records in a DEAD, LIVE, TSSS or DYN, heading sweeps (STEP words 4-5) and
+///    strumming (a STRU data set with a LIVE whose CEPS, SOLU word 10, is not 0).
 ///  - REST TYPE LIVE of a record saved by a TSSS continues that TSSS at the record's time
 ///    (solve::StaticContext::continuation), with the REST words as for DYN.
 ///  - REST TYPE DYN continues the saved DYN from its restart record as a continuation
@@ -65,10 +64,10 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "seadyn/analysis/check.h"
-#include "seadyn/analysis/mode.h"
+#include "seadyn/analysis/analysis.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
@@ -84,30 +83,22 @@ namespace seadyn::run {
 
 using AnalysisStatus = solve::SolveStatus;
 
-/// One output record: the State (state.time is the load factor of a static SAO, the time of
-/// a dynamic one) and the reactions at the constrained nodes.
-struct Frame {
-  model::State state;
-  std::vector<solve::Reaction> reactions;
-};
+/// One output record (analysis.h).
+using Frame = analysis::Frame;
 
-/// One subanalysis as run (or not run).
-struct AnalysisResult {
-  deck::SaoType type = deck::SaoType::kDead;
-  /// The solution method (SOLU SOPTN or the default); nullopt for MODE and CHEK.
-  std::optional<deck::SolutionMethod> method;
+/// One subanalysis as run (or not run): the analysis's summary (type, method, status,
+/// messages, iterations, residual), the session's bookkeeping, and what is particular to the
+/// analysis type (`detail`, read through the typed accessors).
+struct AnalysisResult : analysis::AnalysisSummary {
   /// 0-based index of the SAO in its problem; −1 for the SAO continued by a REST record.
   int sao_index = 0;
   deck::SourcePos pos;     ///< the SAO flag record (the REST record for a continued SAO)
   bool restarted = false;  ///< continued from a restart record (REST TYPE DEAD or LIVE)
   bool skipped = false;    ///< not run (an earlier SAO of the problem failed); status failed
-  AnalysisStatus status = AnalysisStatus::kFailed;
-  std::vector<std::string> messages;
-  int iterations = 0;
-  double residual = 0.0;
   /// The State the SAO started from (displacements in the report are from these positions).
   model::State start;
-  /// Output records: start, each output interval, end (the last is the final state).
+  /// Output records: start, each output interval, end (the last is the final state); empty
+  /// for MODE and CHEK.
   std::vector<Frame> frames;
   /// Restart records written by this SAO's SAVE: file code and record numbers.
   int saved_file = 0;
@@ -115,25 +106,16 @@ struct AnalysisResult {
   /// The model the frames belong to when it is not the problem's (a DYN whose payout grew
   /// it, and the SAOs after it); null: ProblemResult::model.
   std::shared_ptr<const model::Model> model;
-  /// DYN: the integrator that ran ("DIM", "RFB", "NEWMARK"), its accepted steps and the
-  /// smallest and largest step (T). Empty / 0 otherwise.
-  std::string integrator;
-  int steps = 0;
-  double min_dt = 0.0;
-  double max_dt = 0.0;
-  /// MODE: the modes (MSOL order), how many shapes the report prints, and the report text
-  /// (analysis::FormatModeReport); the mode-shape file written, if any.
-  std::vector<analysis::Mode> modes;
-  int mode_print_count = 0;
-  std::string mode_report;
-  std::string mode_file;
-  /// CHEK: one entry per request, the report's table and the inventory listing (INVE print
-  /// flag).
-  std::vector<analysis::ComponentCheck> checks;
-  std::string check_table;
-  std::string inventory_listing;
+  /// DYN, TSSS: TimeDomainDetail (its restart_points and grown_model taken by the session);
+  /// MODE, CHEK: their detail when they did not fail; none otherwise.
+  analysis::AnalysisDetail detail;
 
-  bool failed() const { return status == AnalysisStatus::kFailed; }
+  /// The detail of the type, or null.
+  const analysis::TimeDomainDetail* time_domain() const {
+    return std::get_if<analysis::TimeDomainDetail>(&detail);
+  }
+  const analysis::ModeDetail* mode() const { return std::get_if<analysis::ModeDetail>(&detail); }
+  const analysis::CheckDetail* check() const { return std::get_if<analysis::CheckDetail>(&detail); }
 };
 
 /// One problem of the run.
@@ -162,8 +144,7 @@ struct RunResult {
 };
 
 /// The static solver the session calls (solve::SolveStatic; tests pass a stub).
-using StaticSolver = std::function<solve::StaticResult(const model::Model&, const deck::Sao&,
-                                                       const solve::StaticContext&, model::State)>;
+using StaticSolver = analysis::StaticSolver;
 
 struct SessionOptions {
   std::string deck_file;    ///< the deck's file name (messages; stored in restart files)

@@ -1,0 +1,43 @@
+#pragma once
+// The pieces the analyses share (not a public header): the factories the registry calls, the
+// "not supported yet" checks of the solvers that take loads (DEAD, LIVE, TSSS, DYN), and the
+// conversions from the solvers' results.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seadyn/analysis/analysis.h"
+#include "seadyn/solve/static_solver.h"
+
+namespace seadyn::analysis::internal {
+
+/// The analyses of analysis.cc's registry, one per file.
+std::unique_ptr<Analysis> MakeStaticAnalysis(deck::SaoType type);  // DEAD, LIVE
+std::unique_ptr<Analysis> MakeTsssAnalysis();
+std::unique_ptr<Analysis> MakeDynAnalysis();
+std::unique_ptr<Analysis> MakeModeAnalysis();
+std::unique_ptr<Analysis> MakeChekAnalysis();
+
+/// " not supported yet (a later issue)".
+extern const char* const kLater;
+
+/// "line 12".
+std::string Line(const deck::RawRecord& raw);
+/// "%.6g".
+std::string Num(double v);
+
+/// The messages for the records DEAD, LIVE, TSSS and DYN cannot run yet: the problem's SHIP
+/// records, SURF, WIND, and heading sweeps (STEP words 4-5). Empty when there are none.
+std::vector<std::string> UnsupportedLoads(const AnalysisInput& in);
+
+/// A failed output with `messages` (the state is the start; nothing solved).
+AnalysisOutput NotRun(const AnalysisInput& in, std::vector<std::string> messages);
+
+/// The summary of a solver's result for `sao`, with or without its method.
+AnalysisSummary SummaryOf(const deck::Sao& sao, solve::Summary&& s, bool with_method);
+
+/// The solver's frames as output records (state.time = the frame's load factor, or T).
+std::vector<Frame> TakeFrames(std::vector<solve::Frame>* frames);
+
+}  // namespace seadyn::analysis::internal

@@ -1,0 +1,74 @@
+// DYN: the time integration (solve/dynamics.h).
+
+#include <memory>
+#include <utility>
+
+#include "analysis_parts.h"
+#include "seadyn/analysis/analysis.h"
+#include "seadyn/solve/dynamics.h"
+
+namespace seadyn::analysis::internal {
+namespace {
+
+class DynAnalysis : public Analysis {
+ public:
+  deck::SaoType type() const override { return deck::SaoType::kDyn; }
+
+  std::vector<std::string> Unsupported(const AnalysisInput& in) const override {
+    return UnsupportedLoads(in);
+  }
+
+  AnalysisOutput Run(const AnalysisInput& in) const override {
+    std::vector<std::string> why = Unsupported(in);
+    if (!why.empty()) return NotRun(in, std::move(why));
+    const deck::Sao& sao = in.sao;
+    const std::optional<Continuation>& continuation = in.context.continuation;
+    solve::DynamicContext context;
+    context.diags = in.context.diags;
+    context.user_models = in.model.user_models.get();
+    context.continuation = continuation.has_value();
+    solve::DynamicOptions options = solve::DynamicOptions::FromSao(sao);
+    model::State from = in.start;
+    if (continuation) {
+      // BETNEW of the REST record counts as given (FromSao only sees the TIME record's words).
+      if (continuation->beta != 0.0) {
+        options.beta = continuation->beta;
+        options.beta_given = true;
+      }
+      // A new DTT replaces the saved step control's step (reading: DTT is the step from here).
+      if (continuation->time_step > 0.0) {
+        from.step_control.time_step = continuation->time_step;
+        from.step_control.time_step_limit = continuation->time_step;
+      }
+    }
+    ProgressObserver* progress = in.context.progress;
+    if (progress != nullptr) {
+      progress->Begin("DYN (line " + std::to_string(sao.pos.line) + ")",
+                      continuation ? in.start.time : options.t0, options.tmax);
+      context.progress = [progress](double t, double tmax) { return progress->Update(t, tmax); };
+    }
+    solve::DynamicResult r = solve::SolveDynamic(in.model, sao, options, context, std::move(from));
+    if (progress != nullptr) progress->End(r.state.time);
+    AnalysisOutput out;
+    out.summary = SummaryOf(sao, std::move(r.summary), true);
+    out.frames = TakeFrames(&r.frames);
+    TimeDomainDetail detail;
+    detail.integrator = std::string(solve::ToString(r.method));
+    detail.steps = r.steps;
+    detail.min_dt = r.min_dt;
+    detail.max_dt = r.max_dt;
+    detail.restart_points = std::move(r.restart_points);
+    if (r.grown_model) {
+      detail.grown_model = std::make_shared<const model::Model>(std::move(*r.grown_model));
+    }
+    out.detail = std::move(detail);
+    out.state = std::move(r.state);
+    return out;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Analysis> MakeDynAnalysis() { return std::make_unique<DynAnalysis>(); }
+
+}  // namespace seadyn::analysis::internal

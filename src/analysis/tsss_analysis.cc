@@ -1,0 +1,59 @@
+// TSSS: the time sequence of static solutions (solve/tsss.h).
+
+#include <memory>
+#include <utility>
+
+#include "analysis_parts.h"
+#include "seadyn/analysis/analysis.h"
+#include "seadyn/solve/tsss.h"
+
+namespace seadyn::analysis::internal {
+namespace {
+
+class TsssAnalysis : public Analysis {
+ public:
+  deck::SaoType type() const override { return deck::SaoType::kTsss; }
+
+  std::vector<std::string> Unsupported(const AnalysisInput& in) const override {
+    return UnsupportedLoads(in);
+  }
+
+  AnalysisOutput Run(const AnalysisInput& in) const override {
+    std::vector<std::string> why = Unsupported(in);
+    if (!why.empty()) return NotRun(in, std::move(why));
+    const deck::Sao& sao = in.sao;
+    const bool continued = in.context.continuation.has_value();
+    solve::StaticContext context;
+    context.diags = in.context.diags;
+    context.user_models = in.model.user_models.get();
+    // REST TYPE LIVE of a record a TSSS saved continues that TSSS at the record's time.
+    context.continuation = continued;
+    const double t0 = continued ? in.start.time : (sao.time ? sao.time->t0 : 0.0);
+    const double tmax = sao.time ? sao.time->tmax : t0;
+    // SolveTsss has no progress callback: the start and the end are reported.
+    ProgressObserver* progress = in.context.progress;
+    if (progress != nullptr) {
+      progress->Begin("TSSS (line " + std::to_string(sao.pos.line) + ")", t0, tmax);
+    }
+    solve::TsssResult r = solve::SolveTsss(in.model, sao, context, in.start);
+    if (progress != nullptr) progress->End(r.state.time);
+    AnalysisOutput out;
+    out.summary = SummaryOf(sao, std::move(r.summary), true);
+    out.frames = TakeFrames(&r.frames);
+    TimeDomainDetail detail;
+    detail.steps = r.steps;
+    detail.restart_points = std::move(r.restart_points);
+    if (r.grown_model) {
+      detail.grown_model = std::make_shared<const model::Model>(std::move(*r.grown_model));
+    }
+    out.detail = std::move(detail);
+    out.state = std::move(r.state);
+    return out;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Analysis> MakeTsssAnalysis() { return std::make_unique<TsssAnalysis>(); }
+
+}  // namespace seadyn::analysis::internal
