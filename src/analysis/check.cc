@@ -166,6 +166,254 @@ bool OnElasticSeabed(const model::Model& model, const model::State& state, int n
   return false;
 }
 
+/// FREQ and CONF (7.4.1, 7.4.2 note 3): the notes (no request is skipped).
+void NoteConfAndFreq(const deck::Sao& sao, const CheckContext& context, const std::string& label,
+                     solve::Summary* summary) {
+  const bool after_freq = context.previous && *context.previous == deck::SaoType::kFreq;
+  if (sao.conf) {
+    const std::string head =
+        "CONF (WAVE HEADING SET " + std::to_string(sao.conf->heading_set) + ") IGNORED: ";
+    std::string why = after_freq ? "FREQ is not supported yet, so there are no dynamic tensions"
+                                 : "the previous subanalysis is not FREQ (section 7.4.1)";
+    const std::string msg =
+        head + why + "; the present state is checked (" + label + ", CONF record)";
+    summary->messages.push_back(msg);
+    if (context.diags != nullptr) {
+      context.diags->Warning(sao.conf->raw.pos, label + ", CONF record: " + head + why);
+    }
+  } else if (after_freq) {
+    summary->messages.push_back(
+        "FREQ IS NOT SUPPORTED YET: no dynamic tensions; the present state is checked (" + label +
+        ")");
+  }
+}
+
+/// Why a request is skipped: the section 10.2 head ("INVALID NODE NUMBER = 12") and what
+/// exactly (may be empty).
+struct Skip {
+  std::string head;
+  std::string detail;
+};
+
+/// What every request of a CHEK reads.
+struct RequestContext {
+  const model::Model& model;
+  const model::State& state;
+  const Inventory& inventory;
+  model::InventoryFactors factors;
+  BottomFactors bottom_factors;
+};
+
+/// The request's words in its outcome.
+ComponentCheck NewCheck(const deck::CheckRequest& req) {
+  ComponentCheck c;
+  c.kind = req.kind;
+  c.id = req.id;
+  c.code = CodeOf(req);
+  c.component = NameOf(req);
+  c.vertical_load = req.vertical_load;
+  c.bottom = req.bottom;
+  c.component_id = req.component_id;
+  c.safety_factor = req.safety_factor;
+  return c;
+}
+
+/// The request's node or element number.
+std::optional<Skip> CheckNumber(const RequestContext& rc, const deck::CheckRequest& req) {
+  const int nn = rc.model.node_count();
+  const int ne = rc.model.element_count();
+  const bool on_node = req.kind != deck::CheckKind::kLine;
+  if (on_node && (req.id < 1 || req.id > nn)) {
+    return Skip{"INVALID NODE NUMBER = " + std::to_string(req.id),
+                "the model has " + std::to_string(nn) + " nodes"};
+  }
+  if (!on_node && (req.id < 1 || req.id > ne)) {
+    return Skip{"INVALID ELEMENT NUMBER = " + std::to_string(req.id),
+                "the model has " + std::to_string(ne) + " elements"};
+  }
+  return std::nullopt;
+}
+
+/// The component's entry in the inventory (CMPID): its capacity (before the bottom factor),
+/// stock number, weight, size. Skip "INVALID COMPONENT TYPE" when there is none.
+std::optional<Skip> InventoryEntry(const RequestContext& rc, const deck::CheckRequest& req,
+                                   ComponentCheck* c) {
+  const Inventory& inventory = rc.inventory;
+  const model::InventoryFactors& factors = rc.factors;
+  const std::string of_size = " of size " + Num(req.component_id);
+  const std::string in_appendix = " in the inventory (appendix D)";
+  const std::string invalid = "INVALID COMPONENT TYPE";
+  if (const auto* a = std::get_if<deck::AnchorType>(&req.component)) {
+    const AnchorInventoryEntry* e = FindAnchor(inventory, *a, req.component_id);
+    if (e == nullptr) {
+      return Skip{invalid, "no " + c->component + " anchor of weight " + Num(req.component_id) +
+                               in_appendix};
+    }
+    c->capacity = e->holding_power * factors.force_factor;
+    c->stock_number = e->stock_number;
+    c->component_weight = e->weight * factors.force_factor;
+    return std::nullopt;
+  }
+  if (std::holds_alternative<deck::BuoyType>(req.component)) {
+    const BuoyInventoryEntry* e = FindBuoy(inventory, req.component_id);
+    if (e == nullptr) {
+      return Skip{invalid,
+                  "no bar riser chain buoy of O.D. " + Num(req.component_id) + in_appendix};
+    }
+    c->capacity = e->max_buoyancy * factors.force_factor;
+    c->stock_number = e->stock_number;
+    c->component_weight = e->weight * factors.force_factor;
+    c->size = e->outside_diameter * factors.buoy_length_factor;
+    return std::nullopt;
+  }
+  const deck::LineType lt = std::get<deck::LineType>(req.component);
+  if (lt == deck::LineType::kChain) {
+    const ChainInventoryEntry* e = FindChain(inventory, req.component_id);
+    if (e == nullptr) return Skip{invalid, "no CHAIN" + of_size + in_appendix};
+    c->capacity = e->strength * factors.force_factor;
+    c->size = e->size * factors.line_diameter_factor;
+    // lb/ft: FRCVY per FLNVY (the factor for lengths).
+    c->weight_per_length = e->weight_per_length * factors.force_factor / factors.buoy_length_factor;
+    return std::nullopt;
+  }
+  const HawserInventoryEntry* e = FindHawser(inventory, req.component_id);
+  const std::size_t k = static_cast<std::size_t>(static_cast<int>(lt) - 1);
+  if (e == nullptr) return Skip{invalid, "no " + c->component + of_size + in_appendix};
+  if (e->strength[k] <= 0.0) {
+    return Skip{invalid, "the inventory (appendix D) gives no strength for " + c->component +
+                             " of size " + Num(e->size)};
+  }
+  c->capacity = e->strength[k] * factors.force_factor;
+  c->size = e->size * factors.line_diameter_factor;
+  c->weight_per_length =
+      e->weight_per_100_length[k] / 100.0 * factors.force_factor / factors.buoy_length_factor;
+  return std::nullopt;
+}
+
+/// The capacity: CAPY, or the inventory's (with the anchor's bottom factor). `*note`: a note
+/// on the inventory entry used (empty: none).
+std::optional<Skip> Capacity(const RequestContext& rc, const deck::CheckRequest& req,
+                             ComponentCheck* c, std::string* note) {
+  if (req.capacity) {
+    c->capacity = *req.capacity;
+    return std::nullopt;
+  }
+  bool no_inventory_code = false;
+  if (const auto* a = std::get_if<deck::AnchorType>(&req.component)) {
+    no_inventory_code = static_cast<int>(*a) >= 4;
+  } else if (const auto* b = std::get_if<deck::BuoyType>(&req.component)) {
+    no_inventory_code = *b == deck::BuoyType::kSpherical;
+  } else if (const auto* l = std::get_if<deck::LineType>(&req.component)) {
+    no_inventory_code = *l == deck::LineType::kOther;
+  }
+  if (req.component_id == 0.0) {
+    return Skip{"CAPACITY AND COMPONENT ID BOTH ZERO", "give CAPY (word 5) or CMPID (word 6)"};
+  }
+  if (no_inventory_code) {
+    return Skip{"INVALID COMPONENT TYPE",
+                "component code " + std::to_string(c->code) + " (" + c->component +
+                    ") has no inventory: give the capacity CAPY (word 5)"};
+  }
+  if (!rc.model.inventory) {
+    return Skip{"NO INVENTORY",
+                "the inventory is used only when the INVE record is given (section 6.9 note 2); "
+                "give INVE or the capacity CAPY (word 5)"};
+  }
+  if (std::optional<Skip> skip = InventoryEntry(rc, req, c)) return skip;
+  if (const auto* a = std::get_if<deck::AnchorType>(&req.component)) {
+    if (!req.bottom) {
+      return Skip{"NO BOTTOM FACTOR CODE",
+                  "an inventory anchor needs the bottom factor code JCODE (word 4, 1 to 5)"};
+    }
+    const std::optional<double> f = rc.bottom_factors.Get(*a, *req.bottom);
+    if (!f) {
+      return Skip{"BOTTOM FACTOR NOT AVAILABLE FOR CODE " +
+                      std::to_string(static_cast<int>(*req.bottom)) + " (" +
+                      std::string(BottomName(*req.bottom)) + ")",
+                  "the manual does not give the bottom factors for codes 2 to 5 and they were "
+                  "not found in its sources (NAVFAC DM-26, the NCEL handbooks); give the "
+                  "factor on a BFAC record before the requests, or the capacity CAPY (word 5)"};
+    }
+    c->bottom_factor = *f;
+    c->bottom_factor_source = std::string(rc.bottom_factors.Source(*a, *req.bottom));
+    c->capacity *= *f;
+  }
+  c->from_inventory = true;
+  if (std::holds_alternative<deck::BuoyType>(req.component) &&
+      CountBuoys(rc.inventory, req.component_id) > 1) {
+    *note = "TWO BUOYS OF O.D. " + Num(req.component_id) + " IN THE INVENTORY: THE FIRST (HEIGHT " +
+            Num(FindBuoy(rc.inventory, req.component_id)->height) + ") IS USED";
+  }
+  return std::nullopt;
+}
+
+/// LINE: the demand is the element's tension.
+std::optional<Skip> LineDemand(const RequestContext& rc, const deck::CheckRequest& req,
+                               ComponentCheck* c) {
+  const int e = req.id - 1;
+  if (!rc.state.active[static_cast<std::size_t>(e)]) {
+    return Skip{"LINE " + std::to_string(req.id) + " IS NOT ACTIVE",
+                "the element takes no part in the present state (payout)"};
+  }
+  c->demand = std::max(0.0, rc.state.tensions[e]);
+  return std::nullopt;
+}
+
+/// ANCH, BUOY: the lines' force on the node; the demand is its horizontal part (its magnitude
+/// for a vertical-load anchor) or, for a buoy, its downward part.
+std::optional<Skip> NodeDemand(const RequestContext& rc, const deck::CheckRequest& req,
+                               ComponentCheck* c) {
+  const model::Model& model = rc.model;
+  const model::State& state = rc.state;
+  const model::Gravity& gravity = model.flags.gravity;
+  if (!gravity.active()) {
+    return Skip{"ANCHOR AND BUOY CHECKS NEED GRAVITY",
+                "the problem has no gravity (PROB IDIR = 0), so no vertical direction"};
+  }
+  const std::vector<Attachment> lines = LinesAt(model, state, req.id);
+  c->lines = static_cast<int>(lines.size());
+  const std::string what = req.kind == deck::CheckKind::kAnchor ? "ANCHOR" : "BUOY";
+  const std::string at = " AT NODE " + std::to_string(req.id);
+  if (lines.empty()) return Skip{"NO LINES CONNECTED TO NODE " + std::to_string(req.id), ""};
+  bool bottom_limit = false;
+  const bool limited = HasLimits(model, req.id, &bottom_limit);
+  if (limited && c->lines > 10) {
+    return Skip{"MORE THAN TEN LINES ON " + what + at,
+                std::to_string(c->lines) +
+                    " lines; at most 10 at a node with limits (section 7.4.2 note 5)"};
+  }
+  if (c->lines > 20) {
+    return Skip{"MORE THAN TWENTY LINES ON " + what + at, std::to_string(c->lines) + " lines"};
+  }
+  if (req.kind == deck::CheckKind::kAnchor) {
+    // On the bottom: held in its vertical component in the state (a fixed node, or an
+    // imposed bottom limit); a node with only a bottom limit that is not imposed, or a
+    // free node, has lifted off (or never reached) the bottom (reading of 7.4.2 note 4).
+    // On an elastic seabed: at or below it.
+    const bool held =
+        state.constraint(model::NodeId{req.id}, gravity.axis) != model::Constraint::kFree ||
+        OnElasticSeabed(model, state, req.id);
+    if (!held) return Skip{"ANCHOR NOT ON BOTTOM" + at, ""};
+  }
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  std::string why;
+  for (const Attachment& a : lines) {
+    Eigen::Vector3d f;
+    if (!EndForce(model, state, a, &f, &why)) return Skip{why, ""};
+    total += f;
+  }
+  const Eigen::Vector3d up = gravity.up();
+  c->line_force = total;
+  c->vertical = total.dot(up);
+  c->horizontal = (total - c->vertical * up).norm();
+  if (req.kind == deck::CheckKind::kAnchor) {
+    c->demand = req.vertical_load ? total.norm() : c->horizontal;
+  } else {
+    c->demand = std::max(0.0, -c->vertical);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string_view KindKeyword(deck::CheckKind kind) {
@@ -199,276 +447,46 @@ CheckResult RunChecks(const model::Model& model, const deck::Sao& sao, const Che
     return result;
   }
   summary.status = solve::SolveStatus::kCompleted;
-
-  // FREQ and CONF (7.4.1, 7.4.2 note 3).
-  const bool after_freq = context.previous && *context.previous == deck::SaoType::kFreq;
-  if (sao.conf) {
-    const std::string head =
-        "CONF (WAVE HEADING SET " + std::to_string(sao.conf->heading_set) + ") IGNORED: ";
-    std::string why = after_freq ? "FREQ is not supported yet, so there are no dynamic tensions"
-                                 : "the previous subanalysis is not FREQ (section 7.4.1)";
-    const std::string msg =
-        head + why + "; the present state is checked (" + label + ", CONF record)";
-    summary.messages.push_back(msg);
-    if (context.diags != nullptr) {
-      context.diags->Warning(sao.conf->raw.pos, label + ", CONF record: " + head + why);
-    }
-  } else if (after_freq) {
-    summary.messages.push_back(
-        "FREQ IS NOT SUPPORTED YET: no dynamic tensions; the present state is checked (" + label +
-        ")");
-  }
-
+  NoteConfAndFreq(sao, context, label, &summary);
   if (model.inventory && model.inventory->print_inventory) {
     result.inventory_listing = InventoryListing(inventory);
   }
-  const model::InventoryFactors factors =
-      model.inventory ? *model.inventory : model::InventoryFactors{};
-  const model::Gravity& gravity = model.flags.gravity;
-  const Eigen::Vector3d up = gravity.up();
-  const BottomFactors bottom_factors = EffectiveBottomFactors(sao, context, label);
+  const RequestContext rc{model, state, inventory,
+                          model.inventory ? *model.inventory : model::InventoryFactors{},
+                          EffectiveBottomFactors(sao, context, label)};
 
   int counts[3] = {0, 0, 0};
   for (const deck::CheckRequest& req : sao.checks) {
     const std::string_view kw = KindKeyword(req.kind);
     const int ordinal = ++counts[static_cast<int>(req.kind)];
     const std::string rec_label = label + ", " + deck::RecordLabel(kw, ordinal);
-
-    ComponentCheck c;
-    c.kind = req.kind;
-    c.id = req.id;
-    c.code = CodeOf(req);
-    c.component = NameOf(req);
-    c.vertical_load = req.vertical_load;
-    c.bottom = req.bottom;
-    c.component_id = req.component_id;
-    c.safety_factor = req.safety_factor;
-
-    auto report = [&](const std::string& head, const std::string& detail) {
-      const std::string skip = "SKIP REQUEST FOR " + std::string(kw) + " " + std::to_string(req.id);
+    ComponentCheck c = NewCheck(req);
+    std::string note;
+    std::optional<Skip> skip = CheckNumber(rc, req);
+    if (!skip) skip = Capacity(rc, req, &c, &note);
+    if (!note.empty()) {
+      c.message = note;
+      summary.messages.push_back(note + " (" + rec_label + ")");
+    }
+    if (!skip)
+      skip = req.kind == deck::CheckKind::kLine ? LineDemand(rc, req, &c) : NodeDemand(rc, req, &c);
+    if (skip) {
+      const std::string head = skip->head;
+      const std::string& detail = skip->detail;
+      const std::string skipped =
+          "SKIP REQUEST FOR " + std::string(kw) + " " + std::to_string(req.id);
       c.skipped = true;
       c.adequate = false;
       c.message =
-          head + "; " + skip + " (" + rec_label + ")" + (detail.empty() ? "" : ": " + detail);
+          head + "; " + skipped + " (" + rec_label + ")" + (detail.empty() ? "" : ": " + detail);
       summary.messages.push_back(c.message);
       if (context.diags != nullptr) {
-        context.diags->Warning(req.raw.pos, rec_label + ": " + head + "; " + skip +
+        context.diags->Warning(req.raw.pos, rec_label + ": " + head + "; " + skipped +
                                                 (detail.empty() ? "" : ": " + detail));
       }
       result.checks.push_back(c);
-    };
-    auto note = [&](const std::string& text) {
-      c.message = text;
-      summary.messages.push_back(text + " (" + rec_label + ")");
-    };
-
-    const bool on_node = req.kind != deck::CheckKind::kLine;
-    // The request's number.
-    if (on_node && (req.id < 1 || req.id > nn)) {
-      report("INVALID NODE NUMBER = " + std::to_string(req.id),
-             "the model has " + std::to_string(nn) + " nodes");
       continue;
     }
-    if (!on_node && (req.id < 1 || req.id > ne)) {
-      report("INVALID ELEMENT NUMBER = " + std::to_string(req.id),
-             "the model has " + std::to_string(ne) + " elements");
-      continue;
-    }
-
-    // The capacity: given, or from the inventory.
-    bool no_inventory_code = false;
-    if (const auto* a = std::get_if<deck::AnchorType>(&req.component)) {
-      no_inventory_code = static_cast<int>(*a) >= 4;
-    } else if (const auto* b = std::get_if<deck::BuoyType>(&req.component)) {
-      no_inventory_code = *b == deck::BuoyType::kSpherical;
-    } else if (const auto* l = std::get_if<deck::LineType>(&req.component)) {
-      no_inventory_code = *l == deck::LineType::kOther;
-    }
-    if (req.capacity) {
-      c.capacity = *req.capacity;
-    } else {
-      if (req.component_id == 0.0) {
-        report("CAPACITY AND COMPONENT ID BOTH ZERO", "give CAPY (word 5) or CMPID (word 6)");
-        continue;
-      }
-      if (no_inventory_code) {
-        report("INVALID COMPONENT TYPE", "component code " + std::to_string(c.code) + " (" +
-                                             c.component +
-                                             ") has no inventory: give the capacity CAPY (word 5)");
-        continue;
-      }
-      if (!model.inventory) {
-        report("NO INVENTORY",
-               "the inventory is used only when the INVE record is given (section 6.9 note 2); "
-               "give INVE or the capacity CAPY (word 5)");
-        continue;
-      }
-      bool found = true;
-      std::string missing;
-      std::string none;  // the entry exists but has no strength
-      if (const auto* a = std::get_if<deck::AnchorType>(&req.component)) {
-        const AnchorInventoryEntry* e = FindAnchor(inventory, *a, req.component_id);
-        if (e == nullptr) {
-          found = false;
-          missing = "no " + c.component + " anchor of weight " + Num(req.component_id) +
-                    " in the inventory (appendix D)";
-        } else {
-          c.capacity = e->holding_power * factors.force_factor;
-          c.stock_number = e->stock_number;
-          c.component_weight = e->weight * factors.force_factor;
-        }
-      } else if (std::holds_alternative<deck::BuoyType>(req.component)) {
-        const BuoyInventoryEntry* e = FindBuoy(inventory, req.component_id);
-        if (e == nullptr) {
-          found = false;
-          missing = "no bar riser chain buoy of O.D. " + Num(req.component_id) +
-                    " in the inventory (appendix D)";
-        } else {
-          c.capacity = e->max_buoyancy * factors.force_factor;
-          c.stock_number = e->stock_number;
-          c.component_weight = e->weight * factors.force_factor;
-          c.size = e->outside_diameter * factors.buoy_length_factor;
-        }
-      } else {
-        const deck::LineType lt = std::get<deck::LineType>(req.component);
-        if (lt == deck::LineType::kChain) {
-          const ChainInventoryEntry* e = FindChain(inventory, req.component_id);
-          if (e == nullptr) {
-            found = false;
-            missing =
-                "no CHAIN of size " + Num(req.component_id) + " in the inventory (appendix D)";
-          } else {
-            c.capacity = e->strength * factors.force_factor;
-            c.size = e->size * factors.line_diameter_factor;
-            // lb/ft: FRCVY per FLNVY (the factor for lengths).
-            c.weight_per_length =
-                e->weight_per_length * factors.force_factor / factors.buoy_length_factor;
-          }
-        } else {
-          const HawserInventoryEntry* e = FindHawser(inventory, req.component_id);
-          const std::size_t k = static_cast<std::size_t>(static_cast<int>(lt) - 1);
-          if (e == nullptr) {
-            found = false;
-            missing = "no " + c.component + " of size " + Num(req.component_id) +
-                      " in the inventory (appendix D)";
-          } else if (e->strength[k] <= 0.0) {
-            found = false;
-            none = "the inventory (appendix D) gives no strength for " + c.component + " of size " +
-                   Num(e->size);
-          } else {
-            c.capacity = e->strength[k] * factors.force_factor;
-            c.size = e->size * factors.line_diameter_factor;
-            c.weight_per_length = e->weight_per_100_length[k] / 100.0 * factors.force_factor /
-                                  factors.buoy_length_factor;
-          }
-        }
-      }
-      if (!found) {
-        report("INVALID COMPONENT TYPE", none.empty() ? missing : none);
-        continue;
-      }
-      if (const auto* a = std::get_if<deck::AnchorType>(&req.component)) {
-        if (!req.bottom) {
-          report("NO BOTTOM FACTOR CODE",
-                 "an inventory anchor needs the bottom factor code JCODE (word 4, 1 to 5)");
-          continue;
-        }
-        const std::optional<double> f = bottom_factors.Get(*a, *req.bottom);
-        if (!f) {
-          report("BOTTOM FACTOR NOT AVAILABLE FOR CODE " +
-                     std::to_string(static_cast<int>(*req.bottom)) + " (" +
-                     std::string(BottomName(*req.bottom)) + ")",
-                 "the manual does not give the bottom factors for codes 2 to 5 and they were "
-                 "not found in its sources (NAVFAC DM-26, the NCEL handbooks); give the "
-                 "factor on a BFAC record before the requests, or the capacity CAPY (word 5)");
-          continue;
-        }
-        c.bottom_factor = *f;
-        c.bottom_factor_source = std::string(bottom_factors.Source(*a, *req.bottom));
-        c.capacity *= *f;
-      }
-      c.from_inventory = true;
-      if (std::holds_alternative<deck::BuoyType>(req.component) &&
-          CountBuoys(inventory, req.component_id) > 1) {
-        note("TWO BUOYS OF O.D. " + Num(req.component_id) +
-             " IN THE INVENTORY: THE FIRST (HEIGHT " +
-             Num(FindBuoy(inventory, req.component_id)->height) + ") IS USED");
-      }
-    }
-
-    // The demand.
-    if (req.kind == deck::CheckKind::kLine) {
-      const int e = req.id - 1;
-      if (!state.active[static_cast<std::size_t>(e)]) {
-        report("LINE " + std::to_string(req.id) + " IS NOT ACTIVE",
-               "the element takes no part in the present state (payout)");
-        continue;
-      }
-      c.demand = std::max(0.0, state.tensions[e]);
-    } else {
-      if (!gravity.active()) {
-        report("ANCHOR AND BUOY CHECKS NEED GRAVITY",
-               "the problem has no gravity (PROB IDIR = 0), so no vertical direction");
-        continue;
-      }
-      const std::vector<Attachment> lines = LinesAt(model, state, req.id);
-      c.lines = static_cast<int>(lines.size());
-      const std::string what = req.kind == deck::CheckKind::kAnchor ? "ANCHOR" : "BUOY";
-      if (lines.empty()) {
-        report("NO LINES CONNECTED TO NODE " + std::to_string(req.id), "");
-        continue;
-      }
-      bool bottom_limit = false;
-      const bool limited = HasLimits(model, req.id, &bottom_limit);
-      if (limited && c.lines > 10) {
-        report("MORE THAN TEN LINES ON " + what + " AT NODE " + std::to_string(req.id),
-               std::to_string(c.lines) +
-                   " lines; at most 10 at a node with limits (section 7.4.2 note 5)");
-        continue;
-      }
-      if (c.lines > 20) {
-        report("MORE THAN TWENTY LINES ON " + what + " AT NODE " + std::to_string(req.id),
-               std::to_string(c.lines) + " lines");
-        continue;
-      }
-      if (req.kind == deck::CheckKind::kAnchor) {
-        // On the bottom: held in its vertical component in the state (a fixed node, or an
-        // imposed bottom limit); a node with only a bottom limit that is not imposed, or a
-        // free node, has lifted off (or never reached) the bottom (reading of 7.4.2 note 4).
-        // On an elastic seabed: at or below it.
-        const bool held =
-            state.constraint(model::NodeId{req.id}, gravity.axis) != model::Constraint::kFree ||
-            OnElasticSeabed(model, state, req.id);
-        if (!held) {
-          report("ANCHOR NOT ON BOTTOM AT NODE " + std::to_string(req.id), "");
-          continue;
-        }
-      }
-      Eigen::Vector3d total = Eigen::Vector3d::Zero();
-      std::string why;
-      bool ok = true;
-      for (const Attachment& a : lines) {
-        Eigen::Vector3d f;
-        if (!EndForce(model, state, a, &f, &why)) {
-          ok = false;
-          break;
-        }
-        total += f;
-      }
-      if (!ok) {
-        report(why, "");
-        continue;
-      }
-      c.line_force = total;
-      c.vertical = total.dot(up);
-      c.horizontal = (total - c.vertical * up).norm();
-      if (req.kind == deck::CheckKind::kAnchor) {
-        c.demand = req.vertical_load ? total.norm() : c.horizontal;
-      } else {
-        c.demand = std::max(0.0, -c.vertical);
-      }
-    }
-
     c.allowable = c.safety_factor > 0.0 ? c.capacity / c.safety_factor : c.capacity;
     if (c.demand > 0.0) c.ratio = c.capacity / c.demand;
     c.adequate = c.capacity >= c.safety_factor * c.demand;
