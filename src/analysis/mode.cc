@@ -147,6 +147,163 @@ Eigenpairs SolveSparse(const SparseMatrix& k, const SparseMatrix& m, int nev,
   return out;
 }
 
+/// K_T on the free components (full symmetric, from K_T's lower triangle).
+SparseMatrix ReducedStiffness(const SparseMatrix& kt, const solve::DofMap& dofs) {
+  const int n = dofs.free_count();
+  std::vector<Eigen::Triplet<double, int>> t;
+  t.reserve(static_cast<std::size_t>(2 * kt.nonZeros()));
+  for (int col = 0; col < kt.outerSize(); ++col) {
+    const int ec = dofs.equation(col);
+    if (ec < 0) continue;
+    for (SparseMatrix::InnerIterator it(kt, col); it; ++it) {
+      const int er = dofs.equation(static_cast<int>(it.row()));
+      if (er < 0 || it.row() < col) continue;  // lower triangle only
+      t.emplace_back(er, ec, it.value());
+      if (er != ec) t.emplace_back(ec, er, it.value());
+    }
+  }
+  SparseMatrix k(n, n);
+  k.setFromTriplets(t.begin(), t.end());
+  return k;
+}
+
+/// The mass matrix of `kind` on the free components.
+SparseMatrix ReducedMass(const model::Model& model, const solve::NodalMass& mass,
+                         const solve::DofMap& dofs, solve::MassMatrixKind kind) {
+  const int n = dofs.free_count();
+  const bool diagonal_mass = kind == solve::MassMatrixKind::kLumpedDiagonal;
+  std::vector<Eigen::Triplet<double, int>> t;
+  if (kind == solve::MassMatrixKind::kConsistent) {
+    for (int col = 0; col < mass.consistent.outerSize(); ++col) {
+      const int ec = dofs.equation(col);
+      if (ec < 0) continue;
+      for (SparseMatrix::InnerIterator it(mass.consistent, col); it; ++it) {
+        const int er = dofs.equation(static_cast<int>(it.row()));
+        if (er >= 0 && it.value() != 0.0) t.emplace_back(er, ec, it.value());
+      }
+    }
+  } else {
+    for (int i = 0; i < model.node_count(); ++i) {
+      const Eigen::Matrix3d& b = mass.blocks[static_cast<std::size_t>(i)];
+      for (int r = 0; r < 3; ++r) {
+        const int er = dofs.equation(3 * i + r);
+        if (er < 0) continue;
+        for (int c = 0; c < 3; ++c) {
+          const int ec = dofs.equation(3 * i + c);
+          if (ec >= 0 && (r == c || (!diagonal_mass && b(r, c) != 0.0))) {
+            t.emplace_back(er, ec, b(r, c));
+          }
+        }
+      }
+    }
+  }
+  SparseMatrix m(n, n);
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
+}
+
+/// How many modes (of n free components; MSOL asks to print `print_request`) and whether the
+/// dense solver computes them.
+int ModeCount(const ModeContext& context, int n, int print_request) {
+  int nev = context.mode_count;
+  if (nev == 0) {
+    nev = n <= kAllModesLimit ? n : std::max(kDefaultModeCount, print_request);
+  }
+  return std::min(nev, n);
+}
+
+bool UseDense(const ModeContext& context, int n, int nev) {
+  switch (context.solver) {
+    case ModeSolver::kAutomatic:
+      return n <= kDenseLimit || 3 * nev > n;
+    case ModeSolver::kDense:
+      return true;
+    case ModeSolver::kSparse:
+      return nev >= n;  // Lanczos needs nev < n
+  }
+  return true;
+}
+
+/// ‖A‖₁.
+double Norm1(const SparseMatrix& a) {
+  double best = 0.0;
+  for (int col = 0; col < a.outerSize(); ++col) {
+    double sum = 0.0;
+    for (SparseMatrix::InnerIterator it(a, col); it; ++it) sum += std::abs(it.value());
+    best = std::max(best, sum);
+  }
+  return best;
+}
+
+/// The modes as calculated (reduced K and M, the eigenpairs, the free components of a model of
+/// `node_count` nodes); `*worst`: the largest backward error
+/// ‖Kφ − λMφ‖ / ((‖K‖₁ + |λ|‖M‖₁)‖φ‖).
+std::vector<Mode> ModesOf(const SparseMatrix& k, const SparseMatrix& m, const Eigenpairs& pairs,
+                          const std::vector<int>& free, int node_count, double* worst) {
+  const int n = static_cast<int>(k.rows());
+  const int found = static_cast<int>(pairs.values.size());
+  double scale = k.diagonal().sum() / m.diagonal().sum();
+  if (!(scale > 0.0) || !std::isfinite(scale)) scale = 1.0;
+  const double knorm = Norm1(k);
+  const double mnorm = Norm1(m);
+  *worst = 0.0;
+  std::vector<Mode> modes(static_cast<std::size_t>(found));
+  for (int j = 0; j < found; ++j) {
+    Mode& md = modes[static_cast<std::size_t>(j)];
+    md.calculated = j + 1;
+    Eigen::VectorXd phi = pairs.vectors.col(j);
+    const Eigen::VectorXd kphi = k * phi;
+    const Eigen::VectorXd mphi = m * phi;
+    // The Rayleigh quotient of the computed vector: its error is second order in the vector's,
+    // while the eigensolvers' λ is accurate only to about eps·‖M⁻¹K‖ in absolute terms (a
+    // cable's axial stiffness is 1e6 times its lateral stiffness: 1e-9 relative on the lowest
+    // modes, against 1e-15 with the quotient).
+    const double pmp = phi.dot(mphi);
+    double lambda = pmp > 0.0 ? phi.dot(kphi) / pmp : pairs.values[j];
+    const double denom = (knorm + std::abs(lambda) * mnorm) * phi.norm();
+    if (denom > 0.0) *worst = std::max(*worst, (kphi - lambda * mphi).norm() / denom);
+    // Round-off around a zero eigenvalue (a mechanism) is taken as zero.
+    if (std::abs(lambda) <= 1e-12 * scale) lambda = 0.0;
+    md.eigenvalue = lambda;
+    md.omega = lambda >= 0.0 ? std::sqrt(lambda) : -std::sqrt(-lambda);
+    md.frequency = md.omega / (2.0 * kPi);
+    md.period =
+        md.omega == 0.0 ? std::numeric_limits<double>::infinity() : 2.0 * kPi / std::abs(md.omega);
+    Eigen::Index imax = 0;
+    phi.cwiseAbs().maxCoeff(&imax);
+    if (phi[imax] != 0.0) phi /= phi[imax];
+    md.modal_mass = phi.dot(m * phi);
+    md.shape = Eigen::VectorXd::Zero(3 * node_count);
+    for (int e = 0; e < n; ++e) md.shape[free[static_cast<std::size_t>(e)]] = phi[e];
+  }
+  return modes;
+}
+
+/// The modes into result->modes in MSOL order (result->order), numbered, with a message for
+/// each negative eigenvalue.
+void ListModes(std::vector<Mode> modes, const std::string& label, ModeResult* result) {
+  const int found = static_cast<int>(modes.size());
+  std::vector<int> order(static_cast<std::size_t>(found));
+  std::iota(order.begin(), order.end(), 0);
+  if (result->order == deck::ModeOrder::kIncreasingFrequency) {
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return modes[static_cast<std::size_t>(a)].eigenvalue <
+             modes[static_cast<std::size_t>(b)].eigenvalue;
+    });
+  }
+  result->modes.reserve(static_cast<std::size_t>(found));
+  for (int j : order) {
+    result->modes.push_back(std::move(modes[static_cast<std::size_t>(j)]));
+    Mode& md = result->modes.back();
+    md.number = static_cast<int>(result->modes.size());
+    if (md.eigenvalue < 0.0) {
+      result->summary.messages.push_back(label + ": MODE " + std::to_string(md.number) +
+                                         " HAS NEGATIVE EIGENVALUE " + Fmt("%.6g", md.eigenvalue) +
+                                         ": THE STATE IS NOT STABLE");
+    }
+  }
+}
+
 }  // namespace
 
 bool ModeContext::IsValid(std::string* why) const {
@@ -215,138 +372,22 @@ ModeResult SolveModes(const model::Model& model, const deck::Sao& sao, const Mod
   for (int c : dofs.free_components()) {
     if (!(mass.diagonal[c] > 0.0)) return fail(ComponentName(c) + " IS FREE BUT HAS NO MASS");
   }
-  std::vector<Eigen::Triplet<double, int>> t;
-  t.reserve(static_cast<std::size_t>(2 * kt.nonZeros()));
-  for (int col = 0; col < kt.outerSize(); ++col) {
-    const int ec = dofs.equation(col);
-    if (ec < 0) continue;
-    for (SparseMatrix::InnerIterator it(kt, col); it; ++it) {
-      const int er = dofs.equation(static_cast<int>(it.row()));
-      if (er < 0 || it.row() < col) continue;  // lower triangle only
-      t.emplace_back(er, ec, it.value());
-      if (er != ec) t.emplace_back(ec, er, it.value());
-    }
-  }
-  SparseMatrix k(n, n);
-  k.setFromTriplets(t.begin(), t.end());
-  t.clear();
+  const SparseMatrix k = ReducedStiffness(kt, dofs);
+  const SparseMatrix m = ReducedMass(model, mass, dofs, context.mass.kind);
   const bool diagonal_mass = context.mass.kind == solve::MassMatrixKind::kLumpedDiagonal;
-  if (context.mass.kind == solve::MassMatrixKind::kConsistent) {
-    for (int col = 0; col < mass.consistent.outerSize(); ++col) {
-      const int ec = dofs.equation(col);
-      if (ec < 0) continue;
-      for (SparseMatrix::InnerIterator it(mass.consistent, col); it; ++it) {
-        const int er = dofs.equation(static_cast<int>(it.row()));
-        if (er >= 0 && it.value() != 0.0) t.emplace_back(er, ec, it.value());
-      }
-    }
-  } else {
-    for (int i = 0; i < model.node_count(); ++i) {
-      const Eigen::Matrix3d& b = mass.blocks[static_cast<std::size_t>(i)];
-      for (int r = 0; r < 3; ++r) {
-        const int er = dofs.equation(3 * i + r);
-        if (er < 0) continue;
-        for (int c = 0; c < 3; ++c) {
-          const int ec = dofs.equation(3 * i + c);
-          if (ec >= 0 && (r == c || (!diagonal_mass && b(r, c) != 0.0))) {
-            t.emplace_back(er, ec, b(r, c));
-          }
-        }
-      }
-    }
-  }
-  SparseMatrix m(n, n);
-  m.setFromTriplets(t.begin(), t.end());
 
   // How many modes, which solver.
   const int print_request = sao.msol ? sao.msol->print_count : 0;
-  int nev = context.mode_count;
-  if (nev == 0) {
-    nev = n <= kAllModesLimit ? n : std::max(kDefaultModeCount, print_request);
-  }
-  nev = std::min(nev, n);
-  bool dense = true;
-  switch (context.solver) {
-    case ModeSolver::kAutomatic:
-      dense = n <= kDenseLimit || 3 * nev > n;
-      break;
-    case ModeSolver::kDense:
-      dense = true;
-      break;
-    case ModeSolver::kSparse:
-      dense = nev >= n;
-      break;  // Lanczos needs nev < n
-  }
+  const int nev = ModeCount(context, n, print_request);
+  const bool dense = UseDense(context, n, nev);
   result.dense = dense;
   Eigenpairs pairs = dense ? SolveDense(k, m, diagonal_mass, nev) : SolveSparse(k, m, nev, context);
   if (!pairs.error.empty()) return fail("EIGENSOLUTION FAILED: " + pairs.error);
   const int found = static_cast<int>(pairs.values.size());
 
-  // The modes, as calculated.
-  double scale = k.diagonal().sum() / m.diagonal().sum();
-  if (!(scale > 0.0) || !std::isfinite(scale)) scale = 1.0;
-  const std::vector<int>& free = dofs.free_components();
-  // Backward error of each mode: ‖Kφ − λMφ‖ / ((‖K‖₁ + |λ|‖M‖₁)‖φ‖).
-  auto norm1 = [](const SparseMatrix& a) {
-    double best = 0.0;
-    for (int col = 0; col < a.outerSize(); ++col) {
-      double sum = 0.0;
-      for (SparseMatrix::InnerIterator it(a, col); it; ++it) sum += std::abs(it.value());
-      best = std::max(best, sum);
-    }
-    return best;
-  };
-  const double knorm = norm1(k);
-  const double mnorm = norm1(m);
   double worst = 0.0;
-  std::vector<Mode> modes(static_cast<std::size_t>(found));
-  for (int j = 0; j < found; ++j) {
-    Mode& md = modes[static_cast<std::size_t>(j)];
-    md.calculated = j + 1;
-    Eigen::VectorXd phi = pairs.vectors.col(j);
-    const Eigen::VectorXd kphi = k * phi;
-    const Eigen::VectorXd mphi = m * phi;
-    // The Rayleigh quotient of the computed vector: its error is second order in the vector's,
-    // while the eigensolvers' λ is accurate only to about eps·‖M⁻¹K‖ in absolute terms (a
-    // cable's axial stiffness is 1e6 times its lateral stiffness: 1e-9 relative on the lowest
-    // modes, against 1e-15 with the quotient).
-    const double pmp = phi.dot(mphi);
-    double lambda = pmp > 0.0 ? phi.dot(kphi) / pmp : pairs.values[j];
-    const double denom = (knorm + std::abs(lambda) * mnorm) * phi.norm();
-    if (denom > 0.0) worst = std::max(worst, (kphi - lambda * mphi).norm() / denom);
-    // Round-off around a zero eigenvalue (a mechanism) is taken as zero.
-    if (std::abs(lambda) <= 1e-12 * scale) lambda = 0.0;
-    md.eigenvalue = lambda;
-    md.omega = lambda >= 0.0 ? std::sqrt(lambda) : -std::sqrt(-lambda);
-    md.frequency = md.omega / (2.0 * kPi);
-    md.period =
-        md.omega == 0.0 ? std::numeric_limits<double>::infinity() : 2.0 * kPi / std::abs(md.omega);
-    Eigen::Index imax = 0;
-    phi.cwiseAbs().maxCoeff(&imax);
-    if (phi[imax] != 0.0) phi /= phi[imax];
-    md.modal_mass = phi.dot(m * phi);
-    md.shape = Eigen::VectorXd::Zero(3 * model.node_count());
-    for (int e = 0; e < n; ++e) md.shape[free[static_cast<std::size_t>(e)]] = phi[e];
-  }
-  std::vector<int> order(static_cast<std::size_t>(found));
-  std::iota(order.begin(), order.end(), 0);
-  if (result.order == deck::ModeOrder::kIncreasingFrequency) {
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return modes[static_cast<std::size_t>(a)].eigenvalue <
-             modes[static_cast<std::size_t>(b)].eigenvalue;
-    });
-  }
-  result.modes.reserve(static_cast<std::size_t>(found));
-  for (int j : order) {
-    result.modes.push_back(std::move(modes[static_cast<std::size_t>(j)]));
-    Mode& md = result.modes.back();
-    md.number = static_cast<int>(result.modes.size());
-    if (md.eigenvalue < 0.0) {
-      result.summary.messages.push_back(label + ": MODE " + std::to_string(md.number) +
-                                        " HAS NEGATIVE EIGENVALUE " + Fmt("%.6g", md.eigenvalue) +
-                                        ": THE STATE IS NOT STABLE");
-    }
-  }
+  ListModes(ModesOf(k, m, pairs, dofs.free_components(), model.node_count(), &worst), label,
+            &result);
   result.print_count = print_request == 0 ? found : std::min(print_request, found);
   result.summary.status = solve::SolveStatus::kConverged;
   result.summary.iterations = pairs.iterations;
