@@ -96,6 +96,13 @@ class Session {
   bool Restore(const deck::Problem& p, std::size_t index, ProblemResult* out, model::State* state,
                std::optional<deck::Sao>* continued, Origin* model_origin, Origin* sao_origin,
                Fatal* fatal);
+  /// The REST record's restart file and record number (1-based), checked (the label, the
+  /// TYPE against the saved SAO).
+  bool FindRecord(const deck::RestartRecord& rr, std::size_t index, RestartFile** file, int* record,
+                  Fatal* fatal);
+  /// out->model: the model of `rec`, rebuilt from its deck and grown as it was saved.
+  bool RestoreModel(const deck::RestartRecord& rr, const RestartFile& file, const SavedState& rec,
+                    const std::string& rec_name, ProblemResult* out, Fatal* fatal);
   RestartFile* LoadTape(int code, std::size_t index, std::string* why);
   std::string RestartDir() const {
     return options_.restart_dir.empty() ? options_.output_dir : options_.restart_dir;
@@ -224,143 +231,16 @@ RestartFile* Session::LoadTape(int code, std::size_t index, std::string* why) {
   return &tapes_.emplace(code, std::move(*file)).first->second;
 }
 
-bool Session::Restore(const deck::Problem& p, std::size_t index, ProblemResult* out,
-                      model::State* state, std::optional<deck::Sao>* continued,
-                      Origin* model_origin, Origin* sao_origin, Fatal* fatal) {
-  const deck::RestartRecord& rr = *p.restart;
-  const std::string where = "REST record (" + Line(rr.raw) + "): ";
-  std::string why;
-  RestartFile* file = LoadTape(rr.tape, index, &why);
-  if (file == nullptr) {
-    fatal->message = where + why;
-    return false;
-  }
-  const int count = static_cast<int>(file->records.size());
-  if (count == 0) {
-    fatal->message = where + "restart file " + Code2(rr.tape) + " holds no restart records";
-    return false;
-  }
-  const int n = rr.file_record > 0 ? rr.file_record : count;
-  if (n > count) {
-    fatal->message = where + "word 3 (NFILE): restart file " + Code2(rr.tape) + " holds " +
-                     std::to_string(count) + " restart record" + (count == 1 ? "" : "s") +
-                     "; record " + std::to_string(n) + " was requested";
-    return false;
-  }
-  if (rr.check_id && Label10(file->label) != Label10(rr.check_word)) {
-    fatal->message = "TAPE LABEL '" + TrimRight(file->label.substr(0, 10)) +
-                     "' DOES NOT AGREE WITH '" + rr.check_word + "' (" + where +
-                     "words 5 and 15, IDCHK and CHKWRD, compare the first 10 characters of the "
-                     "title saved on restart file " +
-                     Code2(rr.tape) + ")";
-    return false;
-  }
-  const SavedState& rec = file->records[static_cast<std::size_t>(n - 1)];
-  const deck::SaoType saved = rec.type;
-  bool consistent = true;
-  switch (rr.type) {
-    case deck::RestartType::kNew:
-      break;
-    case deck::RestartType::kDead:
-      consistent = saved == deck::SaoType::kDead;
-      break;
-    case deck::RestartType::kLive:
-      consistent = saved == deck::SaoType::kLive || saved == deck::SaoType::kTsss;
-      break;
-    case deck::RestartType::kDyn:
-      consistent = saved == deck::SaoType::kDyn;
-      break;
-  }
-  if (!consistent) {
-    static constexpr const char* kTypes[] = {"NEW", "DEAD", "LIVE", "DYN"};
-    fatal->message =
-        "INCONSISTENT ANALYSIS REQUEST ON RESTART: " + where + "TYPE " +
-        kTypes[static_cast<int>(rr.type)] + " continues a " +
-        std::string(rr.type == deck::RestartType::kLive ? "LIVE or TSSS"
-                                                        : kTypes[static_cast<int>(rr.type)]) +
-        " subanalysis, but record " + std::to_string(n) + " of restart file " + Code2(rr.tape) +
-        " was saved by a " + std::string(deck::Keyword(saved)) + " subanalysis";
-    return false;
-  }
+/// "REST record (line 30): ", the start of its messages.
+std::string Where(const deck::RestartRecord& rr) { return "REST record (" + Line(rr.raw) + "): "; }
 
-  // The model: rebuilt from the deck stored in the file (or this run's, when it is that one).
-  const std::string rec_name = "record " + std::to_string(n) + " of restart file " + Code2(rr.tape);
-  const CheckedDeck* model_deck =
-      ResolveDeck(file->decks[static_cast<std::size_t>(rec.model_deck)], &why);
-  if (model_deck == nullptr) {
-    fatal->message = where + rec_name + ": " + why;
-    return false;
-  }
-  out->model = ModelOf(model_deck, rec.model_problem);
-  if (!out->model) {
-    fatal->message = where + rec_name + ": problem " + std::to_string(rec.model_problem + 1) +
-                     " of the deck stored in it does not build";
-    return false;
-  }
-  base_model_ = out->model.get();
-  if (rec.growth) {
-    // The model as payout grew it: the rebuilt model with the saved node and element lists.
-    auto grown = std::make_shared<model::Model>(*out->model);
-    grown->nodes = rec.growth->nodes;
-    grown->elements = rec.growth->elements;
-    for (const model::Element& e : grown->elements) {
-      if (e.material_index < 0 ||
-          static_cast<std::size_t>(e.material_index) >= grown->materials.size() ||
-          e.fluid_index < 0 ||
-          (!grown->fluids.empty() &&
-           static_cast<std::size_t>(e.fluid_index) >= grown->fluids.size())) {
-        fatal->message = where + rec_name + ": its grown model's element " +
-                         std::to_string(e.id.number) +
-                         " names a material or fluid its deck does not define";
-        return false;
-      }
-    }
-    out->model = std::move(grown);
-  }
-  const model::Model& m = *out->model;
-  if (rec.state.positions.size() != 3 * m.node_count() ||
-      rec.state.unstretched_lengths.size() != m.element_count()) {
-    fatal->message = where + rec_name + " holds a state of " +
-                     std::to_string(rec.state.positions.size() / 3) + " nodes and " +
-                     std::to_string(rec.state.unstretched_lengths.size()) +
-                     " elements, but its model has " + std::to_string(m.node_count()) +
-                     " nodes and " + std::to_string(m.element_count()) + " elements";
-    return false;
-  }
-  const StoredDeck& md = file->decks[static_cast<std::size_t>(rec.model_deck)];
-  *model_origin = Origin{md.file, md.text, rec.model_problem, 0};
-  *state = rec.state;
-  out->restart_from = "restart file " + Code2(rr.tape) + " record " + std::to_string(n) + " (" +
-                      tape_origin_[rr.tape] + "), saved by a " + std::string(deck::Keyword(saved)) +
-                      " subanalysis at " + (deck::IsTimeDomain(saved) ? "time " : "load factor ") +
-                      Num(rec.state.time);
-  out->messages.push_back("restarted from " + out->restart_from);
-
-  if (rr.type == deck::RestartType::kNew) {
-    if (rr.save_flag != 0) {
-      out->messages.push_back(where +
-                              "word 4 (IRST) is ignored with TYPE NEW: give a SAVE "
-                              "record in the subanalysis that should save");
-    }
-    return true;
-  }
-  // TYPE DEAD, LIVE, DYN: the saved SAO continues, with the REST record's new values.
-  const CheckedDeck* sao_deck =
-      ResolveDeck(file->decks[static_cast<std::size_t>(rec.sao_deck)], &why);
-  if (sao_deck == nullptr) {
-    fatal->message = where + rec_name + ": " + why;
-    return false;
-  }
-  const auto& sps = sao_deck->deck.problems;
-  if (rec.sao_problem < 0 || static_cast<std::size_t>(rec.sao_problem) >= sps.size() ||
-      rec.sao_index < 0 ||
-      static_cast<std::size_t>(rec.sao_index) >=
-          sps[static_cast<std::size_t>(rec.sao_problem)].saos.size()) {
-    fatal->message = where + rec_name + ": its subanalysis is not in the deck stored with it";
-    return false;
-  }
-  deck::Sao sao =
-      sps[static_cast<std::size_t>(rec.sao_problem)].saos[static_cast<std::size_t>(rec.sao_index)];
+/// The REST record's words that replace the continued SAO's: NIPR and IBG (OUTP), IRST
+/// (SAVE) and, for DYN and TSSS, DTT, TMAX, GAMNEW, BETNEW, ALPNEW (TIME), DTOUT (OUTP) and
+/// DTRSRT (SAVE) when nonzero; a message for each of the latter given to a static SAO.
+void ApplyRestWords(const deck::RestartRecord& rr, deck::Sao* sao_out,
+                    std::vector<std::string>* messages) {
+  const std::string where = Where(rr);
+  deck::Sao& sao = *sao_out;
   sao.pos = rr.raw.pos;
   // Records made here carry the REST record, so that messages about them point at it.
   if (rr.print_steps > 0 || rr.debug != 0) {
@@ -416,13 +296,174 @@ bool Session::Restore(const deck::Problem& p, std::size_t index, ProblemResult* 
                              rr.alpha,     rr.output_interval, rr.restart_interval};
     for (int k = 0; k < 7; ++k) {
       if (values[k] != 0.0) {
-        out->messages.push_back(where + "word " + std::to_string(k + 8) + " (" + kNames[k] +
-                                ") is ignored: the continued " +
-                                std::string(deck::Keyword(sao.type)) +
-                                " subanalysis has no time stepping");
+        messages->push_back(where + "word " + std::to_string(k + 8) + " (" + kNames[k] +
+                            ") is ignored: the continued " + std::string(deck::Keyword(sao.type)) +
+                            " subanalysis has no time stepping");
       }
     }
   }
+}
+
+bool Session::FindRecord(const deck::RestartRecord& rr, std::size_t index, RestartFile** out_file,
+                         int* record, Fatal* fatal) {
+  const std::string where = Where(rr);
+  std::string why;
+  RestartFile* file = LoadTape(rr.tape, index, &why);
+  if (file == nullptr) {
+    fatal->message = where + why;
+    return false;
+  }
+  const int count = static_cast<int>(file->records.size());
+  if (count == 0) {
+    fatal->message = where + "restart file " + Code2(rr.tape) + " holds no restart records";
+    return false;
+  }
+  const int n = rr.file_record > 0 ? rr.file_record : count;
+  if (n > count) {
+    fatal->message = where + "word 3 (NFILE): restart file " + Code2(rr.tape) + " holds " +
+                     std::to_string(count) + " restart record" + (count == 1 ? "" : "s") +
+                     "; record " + std::to_string(n) + " was requested";
+    return false;
+  }
+  if (rr.check_id && Label10(file->label) != Label10(rr.check_word)) {
+    fatal->message = "TAPE LABEL '" + TrimRight(file->label.substr(0, 10)) +
+                     "' DOES NOT AGREE WITH '" + rr.check_word + "' (" + where +
+                     "words 5 and 15, IDCHK and CHKWRD, compare the first 10 characters of the "
+                     "title saved on restart file " +
+                     Code2(rr.tape) + ")";
+    return false;
+  }
+  const SavedState& rec = file->records[static_cast<std::size_t>(n - 1)];
+  const deck::SaoType saved = rec.type;
+  bool consistent = true;
+  switch (rr.type) {
+    case deck::RestartType::kNew:
+      break;
+    case deck::RestartType::kDead:
+      consistent = saved == deck::SaoType::kDead;
+      break;
+    case deck::RestartType::kLive:
+      consistent = saved == deck::SaoType::kLive || saved == deck::SaoType::kTsss;
+      break;
+    case deck::RestartType::kDyn:
+      consistent = saved == deck::SaoType::kDyn;
+      break;
+  }
+  if (!consistent) {
+    static constexpr const char* kTypes[] = {"NEW", "DEAD", "LIVE", "DYN"};
+    fatal->message =
+        "INCONSISTENT ANALYSIS REQUEST ON RESTART: " + where + "TYPE " +
+        kTypes[static_cast<int>(rr.type)] + " continues a " +
+        std::string(rr.type == deck::RestartType::kLive ? "LIVE or TSSS"
+                                                        : kTypes[static_cast<int>(rr.type)]) +
+        " subanalysis, but record " + std::to_string(n) + " of restart file " + Code2(rr.tape) +
+        " was saved by a " + std::string(deck::Keyword(saved)) + " subanalysis";
+    return false;
+  }
+  *out_file = file;
+  *record = n;
+  return true;
+}
+
+bool Session::RestoreModel(const deck::RestartRecord& rr, const RestartFile& file,
+                           const SavedState& rec, const std::string& rec_name, ProblemResult* out,
+                           Fatal* fatal) {
+  const std::string where = Where(rr);
+  std::string why;
+  // The model: rebuilt from the deck stored in the file (or this run's, when it is that one).
+  const CheckedDeck* model_deck =
+      ResolveDeck(file.decks[static_cast<std::size_t>(rec.model_deck)], &why);
+  if (model_deck == nullptr) {
+    fatal->message = where + rec_name + ": " + why;
+    return false;
+  }
+  out->model = ModelOf(model_deck, rec.model_problem);
+  if (!out->model) {
+    fatal->message = where + rec_name + ": problem " + std::to_string(rec.model_problem + 1) +
+                     " of the deck stored in it does not build";
+    return false;
+  }
+  base_model_ = out->model.get();
+  if (rec.growth) {
+    // The model as payout grew it: the rebuilt model with the saved node and element lists.
+    auto grown = std::make_shared<model::Model>(*out->model);
+    grown->nodes = rec.growth->nodes;
+    grown->elements = rec.growth->elements;
+    for (const model::Element& e : grown->elements) {
+      if (e.material_index < 0 ||
+          static_cast<std::size_t>(e.material_index) >= grown->materials.size() ||
+          e.fluid_index < 0 ||
+          (!grown->fluids.empty() &&
+           static_cast<std::size_t>(e.fluid_index) >= grown->fluids.size())) {
+        fatal->message = where + rec_name + ": its grown model's element " +
+                         std::to_string(e.id.number) +
+                         " names a material or fluid its deck does not define";
+        return false;
+      }
+    }
+    out->model = std::move(grown);
+  }
+  const model::Model& m = *out->model;
+  if (rec.state.positions.size() != 3 * m.node_count() ||
+      rec.state.unstretched_lengths.size() != m.element_count()) {
+    fatal->message = where + rec_name + " holds a state of " +
+                     std::to_string(rec.state.positions.size() / 3) + " nodes and " +
+                     std::to_string(rec.state.unstretched_lengths.size()) +
+                     " elements, but its model has " + std::to_string(m.node_count()) +
+                     " nodes and " + std::to_string(m.element_count()) + " elements";
+    return false;
+  }
+  return true;
+}
+
+bool Session::Restore(const deck::Problem& p, std::size_t index, ProblemResult* out,
+                      model::State* state, std::optional<deck::Sao>* continued,
+                      Origin* model_origin, Origin* sao_origin, Fatal* fatal) {
+  const deck::RestartRecord& rr = *p.restart;
+  const std::string where = Where(rr);
+  RestartFile* file = nullptr;
+  int n = 0;
+  if (!FindRecord(rr, index, &file, &n, fatal)) return false;
+  const SavedState& rec = file->records[static_cast<std::size_t>(n - 1)];
+  const deck::SaoType saved = rec.type;
+  const std::string rec_name = "record " + std::to_string(n) + " of restart file " + Code2(rr.tape);
+  if (!RestoreModel(rr, *file, rec, rec_name, out, fatal)) return false;
+  const StoredDeck& md = file->decks[static_cast<std::size_t>(rec.model_deck)];
+  *model_origin = Origin{md.file, md.text, rec.model_problem, 0};
+  *state = rec.state;
+  out->restart_from = "restart file " + Code2(rr.tape) + " record " + std::to_string(n) + " (" +
+                      tape_origin_[rr.tape] + "), saved by a " + std::string(deck::Keyword(saved)) +
+                      " subanalysis at " + (deck::IsTimeDomain(saved) ? "time " : "load factor ") +
+                      Num(rec.state.time);
+  out->messages.push_back("restarted from " + out->restart_from);
+
+  if (rr.type == deck::RestartType::kNew) {
+    if (rr.save_flag != 0) {
+      out->messages.push_back(where +
+                              "word 4 (IRST) is ignored with TYPE NEW: give a SAVE "
+                              "record in the subanalysis that should save");
+    }
+    return true;
+  }
+  // TYPE DEAD, LIVE, DYN: the saved SAO continues, with the REST record's new values.
+  std::string why;
+  const CheckedDeck* sao_deck =
+      ResolveDeck(file->decks[static_cast<std::size_t>(rec.sao_deck)], &why);
+  if (sao_deck == nullptr) {
+    fatal->message = where + rec_name + ": " + why;
+    return false;
+  }
+  const auto& sps = sao_deck->deck.problems;
+  if (rec.sao_problem < 0 || static_cast<std::size_t>(rec.sao_problem) >= sps.size() ||
+      rec.sao_index < 0 ||
+      static_cast<std::size_t>(rec.sao_index) >=
+          sps[static_cast<std::size_t>(rec.sao_problem)].saos.size()) {
+    fatal->message = where + rec_name + ": its subanalysis is not in the deck stored with it";
+    return false;
+  }
+  deck::Sao sao =
+      sps[static_cast<std::size_t>(rec.sao_problem)].saos[static_cast<std::size_t>(rec.sao_index)];
+  ApplyRestWords(rr, &sao, &out->messages);
   const StoredDeck& sd = file->decks[static_cast<std::size_t>(rec.sao_deck)];
   *sao_origin = Origin{sd.file, sd.text, rec.sao_problem, rec.sao_index};
   *continued = std::move(sao);
