@@ -134,6 +134,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/solve/payout_test.cc
   test/analysis/check_test.cc
   test/analysis/mode_test.cc
+  test/analysis/analysis_test.cc
   test/solve/catenary_validation_test.cc
   test/solve/towed_body_validation_test.cc
   test/solve/numbering_test.cc
