@@ -18,6 +18,7 @@ class ChekAnalysis : public Analysis {
     // RunChecks names what it cannot do itself.
     CheckContext context;
     context.diags = in.context.diags;
+    context.label = in.context.label;
     context.previous = in.context.previous;
     CheckResult r = RunChecks(in.model, in.sao, context, in.start);
     AnalysisOutput out;

@@ -25,6 +25,7 @@ class DynAnalysis : public Analysis {
     const std::optional<Continuation>& continuation = in.context.continuation;
     solve::DynamicContext context;
     context.diags = in.context.diags;
+    context.label = in.context.label;
     context.user_models = in.model.user_models.get();
     context.continuation = continuation.has_value();
     solve::DynamicOptions options = solve::DynamicOptions::FromSao(sao);

@@ -20,6 +20,8 @@ class ModeAnalysis : public Analysis {
     // SolveModes names what it cannot do itself.
     ModeContext context;
     context.diags = in.context.diags;
+    context.label = in.context.label;
+    context.mode_count = in.context.mode_count;
     context.user_models = in.model.user_models.get();
     ModeResult r = SolveModes(in.model, in.sao, context, in.start);
     AnalysisOutput out;

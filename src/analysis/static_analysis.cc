@@ -42,6 +42,7 @@ class StaticAnalysis : public Analysis {
     if (!why.empty()) return NotRun(in, std::move(why));
     solve::StaticContext context;
     context.diags = in.context.diags;
+    context.label = in.context.label;
     context.user_models = in.model.user_models.get();  // DRAG, CURU expressions (may be null)
     // A continued DEAD or LIVE resumes at its restart record's load factor.
     const double t = in.start.time;

@@ -25,6 +25,7 @@ class TsssAnalysis : public Analysis {
     const bool continued = in.context.continuation.has_value();
     solve::StaticContext context;
     context.diags = in.context.diags;
+    context.label = in.context.label;
     context.user_models = in.model.user_models.get();
     // REST TYPE LIVE of a record a TSSS saved continues that TSSS at the record's time.
     context.continuation = continued;

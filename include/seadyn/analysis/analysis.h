@@ -130,6 +130,9 @@ struct AnalysisContext {
   /// Input-consistency errors of the SAO against the model, as deck errors; CHEK's (S)
   /// messages as warnings; may be null.
   deck::Diagnostics* diags = nullptr;
+  /// Names the SAO in the messages ("run_check"); empty: each analysis's own ("DEAD
+  /// subanalysis", "CHEK subanalysis", ...).
+  std::string label;
   /// The problem definition the model was built from: its SHIP and STRU records are named in
   /// the "not supported yet" messages (null: the model's ships and strumming strings are).
   const deck::ProblemDefinition* definition = nullptr;
@@ -137,6 +140,8 @@ struct AnalysisContext {
   /// LIVE resume at the load factor start.time when 0 < start.time < 1, TSSS at start.time,
   /// DYN from the start's time, accelerations and step control.
   std::optional<Continuation> continuation;
+  /// MODE: the number of modes wanted (ModeContext::mode_count); 0: the MSOL reading.
+  int mode_count = 0;
   /// CHEK: the type of the SAO before it in the problem (nullopt: none).
   std::optional<deck::SaoType> previous;
   /// DYN, TSSS: where the progress of the time stepping goes; null: nowhere.
