@@ -76,6 +76,12 @@ set(SEADYN_CORE_SOURCES
   src/analysis/inventory.cc
   src/analysis/check.cc
   src/analysis/mode.cc
+  src/analysis/analysis.cc
+  src/analysis/static_analysis.cc
+  src/analysis/tsss_analysis.cc
+  src/analysis/dyn_analysis.cc
+  src/analysis/mode_analysis.cc
+  src/analysis/chek_analysis.cc
   src/run/check.cc
   src/run/echo.cc
   src/run/restart_file.cc
@@ -128,6 +134,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/solve/payout_test.cc
   test/analysis/check_test.cc
   test/analysis/mode_test.cc
+  test/analysis/analysis_test.cc
   test/solve/catenary_validation_test.cc
   test/solve/towed_body_validation_test.cc
   test/solve/numbering_test.cc

@@ -6,12 +6,11 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <utility>
+#include <variant>
 
 #include "seadyn/run/restart_file.h"
-#include "seadyn/solve/tsss.h"
 
 namespace seadyn::run {
 
@@ -29,31 +28,7 @@ std::string Code2(int code) {
   return buf;
 }
 
-/// Moves a DYN or TSSS result's frames (the frame time is the solver's load factor, i.e. T),
-/// grown model, restart points and final state into the session's analysis result.
-template <class TimeDomainResult>
-void TakeTimeDomainResult(TimeDomainResult* r, AnalysisResult* a, model::State* next,
-                          std::vector<model::State>* restart_points) {
-  a->frames.reserve(r->frames.size());
-  for (solve::Frame& f : r->frames) {
-    Frame frame;
-    frame.state = std::move(f.state);
-    frame.state.time = f.load_factor;
-    frame.reactions = std::move(f.reactions);
-    a->frames.push_back(std::move(frame));
-  }
-  if (r->grown_model) a->model = std::make_shared<const model::Model>(std::move(*r->grown_model));
-  *restart_points = std::move(r->restart_points);
-  *next = std::move(r->state);
-}
-
 std::string Line(const deck::RawRecord& raw) { return "line " + std::to_string(raw.pos.line); }
-
-/// "DEAD subanalysis (line 20)".
-std::string SaoName(const deck::Sao& sao) {
-  return std::string(deck::Keyword(sao.type)) + " subanalysis (line " +
-         std::to_string(sao.pos.line) + ")";
-}
 
 std::optional<deck::SolutionMethod> MethodOf(const deck::Sao& sao) {
   if (sao.type == deck::SaoType::kMode || sao.type == deck::SaoType::kChek) return std::nullopt;
@@ -87,6 +62,20 @@ struct Fatal {
   std::string message;
 };
 
+/// A time-domain analysis's progress on the session's reporter.
+class ReporterObserver : public analysis::ProgressObserver {
+ public:
+  explicit ReporterObserver(ProgressReporter* reporter) : reporter_(reporter) {}
+  void Begin(const std::string& label, double start, double end) override {
+    reporter_->Begin(label, start, end);
+  }
+  bool Update(double time, double end) override { return reporter_->Update(time, end); }
+  void End(double time) override { reporter_->End(time); }
+
+ private:
+  ProgressReporter* reporter_;
+};
+
 class Session {
  public:
   Session(const CheckedDeck& checked, const SessionOptions& options)
@@ -107,6 +96,13 @@ class Session {
   bool Restore(const deck::Problem& p, std::size_t index, ProblemResult* out, model::State* state,
                std::optional<deck::Sao>* continued, Origin* model_origin, Origin* sao_origin,
                Fatal* fatal);
+  /// The REST record's restart file and record number (1-based), checked (the label, the
+  /// TYPE against the saved SAO).
+  bool FindRecord(const deck::RestartRecord& rr, std::size_t index, RestartFile** file, int* record,
+                  Fatal* fatal);
+  /// out->model: the model of `rec`, rebuilt from its deck and grown as it was saved.
+  bool RestoreModel(const deck::RestartRecord& rr, const RestartFile& file, const SavedState& rec,
+                    const std::string& rec_name, ProblemResult* out, Fatal* fatal);
   RestartFile* LoadTape(int code, std::size_t index, std::string* why);
   std::string RestartDir() const {
     return options_.restart_dir.empty() ? options_.output_dir : options_.restart_dir;
@@ -118,25 +114,11 @@ class Session {
                         const deck::ProblemDefinition* definition, const deck::Sao& sao,
                         int sao_index, bool continued, const std::string& title,
                         const Origin& model_origin, const Origin& sao_origin, model::State* state);
-  /// The solvers: fill `a` (status, messages, frames, ...) and `*next` (the State after).
-  void RunStatic(const model::Model& model, const deck::Sao& sao, bool continued,
-                 const model::State& start, AnalysisResult* a, model::State* next);
-  void RunDynamic(const model::Model& model, const deck::Sao& sao, bool continued,
-                  const model::State& start, AnalysisResult* a, model::State* next,
-                  std::vector<model::State>* restart_points);
-  void RunTsss(const model::Model& model, const deck::Sao& sao, bool continued,
-               const model::State& start, AnalysisResult* a, model::State* next,
-               std::vector<model::State>* restart_points);
-  void RunMode(const model::Model& model, const deck::Sao& sao, const model::State& start,
-               AnalysisResult* a, model::State* next);
-  void RunCheck(const model::Model& model, const deck::Sao& sao, const model::State& start,
-                AnalysisResult* a, model::State* next);
+  /// The context of the analysis of an SAO (`continued`: the SAO the REST record continues).
+  analysis::AnalysisContext ContextFor(const deck::ProblemDefinition* definition, bool continued);
   /// The growth to store with a state of `model` (its node and element lists when it is not
   /// the model rebuilt from the deck).
   std::optional<SavedState::Growth> GrowthOf(const model::Model* model) const;
-  std::vector<std::string> Unsupported(const model::Model& model,
-                                       const deck::ProblemDefinition* definition,
-                                       const deck::Sao& sao) const;
   /// Saves the SAO's restart records: `points` (a DYN's restart points, each with the growth
   /// of the model whose sizes it has: `before` or `after` the SAO), or every n-th frame.
   void Save(const deck::Sao& sao, const std::string& title, const Origin& model_origin,
@@ -249,143 +231,16 @@ RestartFile* Session::LoadTape(int code, std::size_t index, std::string* why) {
   return &tapes_.emplace(code, std::move(*file)).first->second;
 }
 
-bool Session::Restore(const deck::Problem& p, std::size_t index, ProblemResult* out,
-                      model::State* state, std::optional<deck::Sao>* continued,
-                      Origin* model_origin, Origin* sao_origin, Fatal* fatal) {
-  const deck::RestartRecord& rr = *p.restart;
-  const std::string where = "REST record (" + Line(rr.raw) + "): ";
-  std::string why;
-  RestartFile* file = LoadTape(rr.tape, index, &why);
-  if (file == nullptr) {
-    fatal->message = where + why;
-    return false;
-  }
-  const int count = static_cast<int>(file->records.size());
-  if (count == 0) {
-    fatal->message = where + "restart file " + Code2(rr.tape) + " holds no restart records";
-    return false;
-  }
-  const int n = rr.file_record > 0 ? rr.file_record : count;
-  if (n > count) {
-    fatal->message = where + "word 3 (NFILE): restart file " + Code2(rr.tape) + " holds " +
-                     std::to_string(count) + " restart record" + (count == 1 ? "" : "s") +
-                     "; record " + std::to_string(n) + " was requested";
-    return false;
-  }
-  if (rr.check_id && Label10(file->label) != Label10(rr.check_word)) {
-    fatal->message = "TAPE LABEL '" + TrimRight(file->label.substr(0, 10)) +
-                     "' DOES NOT AGREE WITH '" + rr.check_word + "' (" + where +
-                     "words 5 and 15, IDCHK and CHKWRD, compare the first 10 characters of the "
-                     "title saved on restart file " +
-                     Code2(rr.tape) + ")";
-    return false;
-  }
-  const SavedState& rec = file->records[static_cast<std::size_t>(n - 1)];
-  const deck::SaoType saved = rec.type;
-  bool consistent = true;
-  switch (rr.type) {
-    case deck::RestartType::kNew:
-      break;
-    case deck::RestartType::kDead:
-      consistent = saved == deck::SaoType::kDead;
-      break;
-    case deck::RestartType::kLive:
-      consistent = saved == deck::SaoType::kLive || saved == deck::SaoType::kTsss;
-      break;
-    case deck::RestartType::kDyn:
-      consistent = saved == deck::SaoType::kDyn;
-      break;
-  }
-  if (!consistent) {
-    static constexpr const char* kTypes[] = {"NEW", "DEAD", "LIVE", "DYN"};
-    fatal->message =
-        "INCONSISTENT ANALYSIS REQUEST ON RESTART: " + where + "TYPE " +
-        kTypes[static_cast<int>(rr.type)] + " continues a " +
-        std::string(rr.type == deck::RestartType::kLive ? "LIVE or TSSS"
-                                                        : kTypes[static_cast<int>(rr.type)]) +
-        " subanalysis, but record " + std::to_string(n) + " of restart file " + Code2(rr.tape) +
-        " was saved by a " + std::string(deck::Keyword(saved)) + " subanalysis";
-    return false;
-  }
+/// "REST record (line 30): ", the start of its messages.
+std::string Where(const deck::RestartRecord& rr) { return "REST record (" + Line(rr.raw) + "): "; }
 
-  // The model: rebuilt from the deck stored in the file (or this run's, when it is that one).
-  const std::string rec_name = "record " + std::to_string(n) + " of restart file " + Code2(rr.tape);
-  const CheckedDeck* model_deck =
-      ResolveDeck(file->decks[static_cast<std::size_t>(rec.model_deck)], &why);
-  if (model_deck == nullptr) {
-    fatal->message = where + rec_name + ": " + why;
-    return false;
-  }
-  out->model = ModelOf(model_deck, rec.model_problem);
-  if (!out->model) {
-    fatal->message = where + rec_name + ": problem " + std::to_string(rec.model_problem + 1) +
-                     " of the deck stored in it does not build";
-    return false;
-  }
-  base_model_ = out->model.get();
-  if (rec.growth) {
-    // The model as payout grew it: the rebuilt model with the saved node and element lists.
-    auto grown = std::make_shared<model::Model>(*out->model);
-    grown->nodes = rec.growth->nodes;
-    grown->elements = rec.growth->elements;
-    for (const model::Element& e : grown->elements) {
-      if (e.material_index < 0 ||
-          static_cast<std::size_t>(e.material_index) >= grown->materials.size() ||
-          e.fluid_index < 0 ||
-          (!grown->fluids.empty() &&
-           static_cast<std::size_t>(e.fluid_index) >= grown->fluids.size())) {
-        fatal->message = where + rec_name + ": its grown model's element " +
-                         std::to_string(e.id.number) +
-                         " names a material or fluid its deck does not define";
-        return false;
-      }
-    }
-    out->model = std::move(grown);
-  }
-  const model::Model& m = *out->model;
-  if (rec.state.positions.size() != 3 * m.node_count() ||
-      rec.state.unstretched_lengths.size() != m.element_count()) {
-    fatal->message = where + rec_name + " holds a state of " +
-                     std::to_string(rec.state.positions.size() / 3) + " nodes and " +
-                     std::to_string(rec.state.unstretched_lengths.size()) +
-                     " elements, but its model has " + std::to_string(m.node_count()) +
-                     " nodes and " + std::to_string(m.element_count()) + " elements";
-    return false;
-  }
-  const StoredDeck& md = file->decks[static_cast<std::size_t>(rec.model_deck)];
-  *model_origin = Origin{md.file, md.text, rec.model_problem, 0};
-  *state = rec.state;
-  out->restart_from = "restart file " + Code2(rr.tape) + " record " + std::to_string(n) + " (" +
-                      tape_origin_[rr.tape] + "), saved by a " + std::string(deck::Keyword(saved)) +
-                      " subanalysis at " + (deck::IsTimeDomain(saved) ? "time " : "load factor ") +
-                      Num(rec.state.time);
-  out->messages.push_back("restarted from " + out->restart_from);
-
-  if (rr.type == deck::RestartType::kNew) {
-    if (rr.save_flag != 0) {
-      out->messages.push_back(where +
-                              "word 4 (IRST) is ignored with TYPE NEW: give a SAVE "
-                              "record in the subanalysis that should save");
-    }
-    return true;
-  }
-  // TYPE DEAD, LIVE, DYN: the saved SAO continues, with the REST record's new values.
-  const CheckedDeck* sao_deck =
-      ResolveDeck(file->decks[static_cast<std::size_t>(rec.sao_deck)], &why);
-  if (sao_deck == nullptr) {
-    fatal->message = where + rec_name + ": " + why;
-    return false;
-  }
-  const auto& sps = sao_deck->deck.problems;
-  if (rec.sao_problem < 0 || static_cast<std::size_t>(rec.sao_problem) >= sps.size() ||
-      rec.sao_index < 0 ||
-      static_cast<std::size_t>(rec.sao_index) >=
-          sps[static_cast<std::size_t>(rec.sao_problem)].saos.size()) {
-    fatal->message = where + rec_name + ": its subanalysis is not in the deck stored with it";
-    return false;
-  }
-  deck::Sao sao =
-      sps[static_cast<std::size_t>(rec.sao_problem)].saos[static_cast<std::size_t>(rec.sao_index)];
+/// The REST record's words that replace the continued SAO's: NIPR and IBG (OUTP), IRST
+/// (SAVE) and, for DYN and TSSS, DTT, TMAX, GAMNEW, BETNEW, ALPNEW (TIME), DTOUT (OUTP) and
+/// DTRSRT (SAVE) when nonzero; a message for each of the latter given to a static SAO.
+void ApplyRestWords(const deck::RestartRecord& rr, deck::Sao* sao_out,
+                    std::vector<std::string>* messages) {
+  const std::string where = Where(rr);
+  deck::Sao& sao = *sao_out;
   sao.pos = rr.raw.pos;
   // Records made here carry the REST record, so that messages about them point at it.
   if (rr.print_steps > 0 || rr.debug != 0) {
@@ -441,13 +296,174 @@ bool Session::Restore(const deck::Problem& p, std::size_t index, ProblemResult* 
                              rr.alpha,     rr.output_interval, rr.restart_interval};
     for (int k = 0; k < 7; ++k) {
       if (values[k] != 0.0) {
-        out->messages.push_back(where + "word " + std::to_string(k + 8) + " (" + kNames[k] +
-                                ") is ignored: the continued " +
-                                std::string(deck::Keyword(sao.type)) +
-                                " subanalysis has no time stepping");
+        messages->push_back(where + "word " + std::to_string(k + 8) + " (" + kNames[k] +
+                            ") is ignored: the continued " + std::string(deck::Keyword(sao.type)) +
+                            " subanalysis has no time stepping");
       }
     }
   }
+}
+
+bool Session::FindRecord(const deck::RestartRecord& rr, std::size_t index, RestartFile** out_file,
+                         int* record, Fatal* fatal) {
+  const std::string where = Where(rr);
+  std::string why;
+  RestartFile* file = LoadTape(rr.tape, index, &why);
+  if (file == nullptr) {
+    fatal->message = where + why;
+    return false;
+  }
+  const int count = static_cast<int>(file->records.size());
+  if (count == 0) {
+    fatal->message = where + "restart file " + Code2(rr.tape) + " holds no restart records";
+    return false;
+  }
+  const int n = rr.file_record > 0 ? rr.file_record : count;
+  if (n > count) {
+    fatal->message = where + "word 3 (NFILE): restart file " + Code2(rr.tape) + " holds " +
+                     std::to_string(count) + " restart record" + (count == 1 ? "" : "s") +
+                     "; record " + std::to_string(n) + " was requested";
+    return false;
+  }
+  if (rr.check_id && Label10(file->label) != Label10(rr.check_word)) {
+    fatal->message = "TAPE LABEL '" + TrimRight(file->label.substr(0, 10)) +
+                     "' DOES NOT AGREE WITH '" + rr.check_word + "' (" + where +
+                     "words 5 and 15, IDCHK and CHKWRD, compare the first 10 characters of the "
+                     "title saved on restart file " +
+                     Code2(rr.tape) + ")";
+    return false;
+  }
+  const SavedState& rec = file->records[static_cast<std::size_t>(n - 1)];
+  const deck::SaoType saved = rec.type;
+  bool consistent = true;
+  switch (rr.type) {
+    case deck::RestartType::kNew:
+      break;
+    case deck::RestartType::kDead:
+      consistent = saved == deck::SaoType::kDead;
+      break;
+    case deck::RestartType::kLive:
+      consistent = saved == deck::SaoType::kLive || saved == deck::SaoType::kTsss;
+      break;
+    case deck::RestartType::kDyn:
+      consistent = saved == deck::SaoType::kDyn;
+      break;
+  }
+  if (!consistent) {
+    static constexpr const char* kTypes[] = {"NEW", "DEAD", "LIVE", "DYN"};
+    fatal->message =
+        "INCONSISTENT ANALYSIS REQUEST ON RESTART: " + where + "TYPE " +
+        kTypes[static_cast<int>(rr.type)] + " continues a " +
+        std::string(rr.type == deck::RestartType::kLive ? "LIVE or TSSS"
+                                                        : kTypes[static_cast<int>(rr.type)]) +
+        " subanalysis, but record " + std::to_string(n) + " of restart file " + Code2(rr.tape) +
+        " was saved by a " + std::string(deck::Keyword(saved)) + " subanalysis";
+    return false;
+  }
+  *out_file = file;
+  *record = n;
+  return true;
+}
+
+bool Session::RestoreModel(const deck::RestartRecord& rr, const RestartFile& file,
+                           const SavedState& rec, const std::string& rec_name, ProblemResult* out,
+                           Fatal* fatal) {
+  const std::string where = Where(rr);
+  std::string why;
+  // The model: rebuilt from the deck stored in the file (or this run's, when it is that one).
+  const CheckedDeck* model_deck =
+      ResolveDeck(file.decks[static_cast<std::size_t>(rec.model_deck)], &why);
+  if (model_deck == nullptr) {
+    fatal->message = where + rec_name + ": " + why;
+    return false;
+  }
+  out->model = ModelOf(model_deck, rec.model_problem);
+  if (!out->model) {
+    fatal->message = where + rec_name + ": problem " + std::to_string(rec.model_problem + 1) +
+                     " of the deck stored in it does not build";
+    return false;
+  }
+  base_model_ = out->model.get();
+  if (rec.growth) {
+    // The model as payout grew it: the rebuilt model with the saved node and element lists.
+    auto grown = std::make_shared<model::Model>(*out->model);
+    grown->nodes = rec.growth->nodes;
+    grown->elements = rec.growth->elements;
+    for (const model::Element& e : grown->elements) {
+      if (e.material_index < 0 ||
+          static_cast<std::size_t>(e.material_index) >= grown->materials.size() ||
+          e.fluid_index < 0 ||
+          (!grown->fluids.empty() &&
+           static_cast<std::size_t>(e.fluid_index) >= grown->fluids.size())) {
+        fatal->message = where + rec_name + ": its grown model's element " +
+                         std::to_string(e.id.number) +
+                         " names a material or fluid its deck does not define";
+        return false;
+      }
+    }
+    out->model = std::move(grown);
+  }
+  const model::Model& m = *out->model;
+  if (rec.state.positions.size() != 3 * m.node_count() ||
+      rec.state.unstretched_lengths.size() != m.element_count()) {
+    fatal->message = where + rec_name + " holds a state of " +
+                     std::to_string(rec.state.positions.size() / 3) + " nodes and " +
+                     std::to_string(rec.state.unstretched_lengths.size()) +
+                     " elements, but its model has " + std::to_string(m.node_count()) +
+                     " nodes and " + std::to_string(m.element_count()) + " elements";
+    return false;
+  }
+  return true;
+}
+
+bool Session::Restore(const deck::Problem& p, std::size_t index, ProblemResult* out,
+                      model::State* state, std::optional<deck::Sao>* continued,
+                      Origin* model_origin, Origin* sao_origin, Fatal* fatal) {
+  const deck::RestartRecord& rr = *p.restart;
+  const std::string where = Where(rr);
+  RestartFile* file = nullptr;
+  int n = 0;
+  if (!FindRecord(rr, index, &file, &n, fatal)) return false;
+  const SavedState& rec = file->records[static_cast<std::size_t>(n - 1)];
+  const deck::SaoType saved = rec.type;
+  const std::string rec_name = "record " + std::to_string(n) + " of restart file " + Code2(rr.tape);
+  if (!RestoreModel(rr, *file, rec, rec_name, out, fatal)) return false;
+  const StoredDeck& md = file->decks[static_cast<std::size_t>(rec.model_deck)];
+  *model_origin = Origin{md.file, md.text, rec.model_problem, 0};
+  *state = rec.state;
+  out->restart_from = "restart file " + Code2(rr.tape) + " record " + std::to_string(n) + " (" +
+                      tape_origin_[rr.tape] + "), saved by a " + std::string(deck::Keyword(saved)) +
+                      " subanalysis at " + (deck::IsTimeDomain(saved) ? "time " : "load factor ") +
+                      Num(rec.state.time);
+  out->messages.push_back("restarted from " + out->restart_from);
+
+  if (rr.type == deck::RestartType::kNew) {
+    if (rr.save_flag != 0) {
+      out->messages.push_back(where +
+                              "word 4 (IRST) is ignored with TYPE NEW: give a SAVE "
+                              "record in the subanalysis that should save");
+    }
+    return true;
+  }
+  // TYPE DEAD, LIVE, DYN: the saved SAO continues, with the REST record's new values.
+  std::string why;
+  const CheckedDeck* sao_deck =
+      ResolveDeck(file->decks[static_cast<std::size_t>(rec.sao_deck)], &why);
+  if (sao_deck == nullptr) {
+    fatal->message = where + rec_name + ": " + why;
+    return false;
+  }
+  const auto& sps = sao_deck->deck.problems;
+  if (rec.sao_problem < 0 || static_cast<std::size_t>(rec.sao_problem) >= sps.size() ||
+      rec.sao_index < 0 ||
+      static_cast<std::size_t>(rec.sao_index) >=
+          sps[static_cast<std::size_t>(rec.sao_problem)].saos.size()) {
+    fatal->message = where + rec_name + ": its subanalysis is not in the deck stored with it";
+    return false;
+  }
+  deck::Sao sao =
+      sps[static_cast<std::size_t>(rec.sao_problem)].saos[static_cast<std::size_t>(rec.sao_index)];
+  ApplyRestWords(rr, &sao, &out->messages);
   const StoredDeck& sd = file->decks[static_cast<std::size_t>(rec.sao_deck)];
   *sao_origin = Origin{sd.file, sd.text, rec.sao_problem, rec.sao_index};
   *continued = std::move(sao);
@@ -540,57 +556,29 @@ void Session::RunProblem(std::size_t index, ProblemResult* out) {
   }
 }
 
-std::vector<std::string> Session::Unsupported(const model::Model& model,
-                                              const deck::ProblemDefinition* definition,
-                                              const deck::Sao& sao) const {
-  std::vector<std::string> why;
-  constexpr const char* kLater = " not supported yet (a later issue)";
-  switch (sao.type) {
-    case deck::SaoType::kDead:
-    case deck::SaoType::kLive:
-    case deck::SaoType::kDyn:
-    case deck::SaoType::kTsss:
-      break;
-    case deck::SaoType::kMode:
-    case deck::SaoType::kChek:
-      return why;  // their solvers name what they cannot do
-    default:
-      why.push_back(SaoName(sao) + ":" + kLater +
-                    ": this version runs DEAD, LIVE, TSSS, DYN, MODE and CHEK");
-      return why;
-  }
-  if (definition != nullptr) {
-    for (const deck::ShipRecord& s : definition->ship) {
-      why.push_back("SHIP record " + std::to_string(s.ordinal) + " (" + Line(s.raw) +
-                    "): ships are" + kLater);
+analysis::AnalysisContext Session::ContextFor(const deck::ProblemDefinition* definition,
+                                              bool continued) {
+  analysis::AnalysisContext context;
+  context.diags = options_.diags;
+  context.definition = definition;
+  if (continued) {
+    analysis::Continuation c;
+    if (continued_rest_ != nullptr && continued_rest_->type == deck::RestartType::kDyn) {
+      c.time_step = continued_rest_->time_step;
+      c.beta = continued_rest_->beta;
     }
-  } else if (!model.ships.empty()) {
-    why.push_back("SHIP records: ships are" + std::string(kLater));
+    context.continuation = c;
   }
-  if (sao.surf) {
-    why.push_back("SURF record (" + Line(sao.surf->raw) + "): surface currents are" + kLater);
-  }
-  if (sao.wind) {
-    why.push_back("WIND record (" + Line(sao.wind->raw) + "): surface winds are" + kLater);
-  }
-  if (sao.step && (sao.step->heading_increment != 0.0 || sao.step->heading_total != 0.0)) {
-    why.push_back("STEP record (" + Line(sao.step->raw) +
-                  "), words 4-5 (HEDINC, HEDEND): heading sweeps are" + kLater);
-  }
-  // Strumming: drag amplification on the STRU strings, computed in LIVE when CEPS != 0
-  // (SOLU word 10, default 0.0001; DEAD has no flow, so no drag to amplify).
-  const double ceps = sao.solu ? sao.solu->ceps : 0.0001;
-  if (sao.type == deck::SaoType::kLive && ceps != 0.0 && !model.strum_strings.empty()) {
-    std::string rec = "STRU records";
-    if (definition != nullptr && !definition->stru.empty()) {
-      rec = "STRU record " + std::to_string(definition->stru.front().ordinal) + " (" +
-            Line(definition->stru.front().raw) + ")";
-    }
-    why.push_back(rec + ": strumming (drag amplification) is" + kLater + ": this LIVE has " +
-                  "CEPS (SOLU word 10) = " + Num(ceps) + (sao.solu ? "" : " (the default)") +
-                  "; give CEPS = 0 to run it without");
-  }
-  return why;
+  context.previous = previous_type_;
+  context.mode_file = [this] {
+    ++mode_files_;
+    const std::string name = mode_files_ == 1 ? std::string("modes.txt")
+                                              : "modes_" + std::to_string(mode_files_) + ".txt";
+    if (options_.output_dir.empty()) return std::string();
+    return (std::filesystem::path(options_.output_dir) / name).string();
+  };
+  context.solve_static = options_.solve_static;
+  return context;
 }
 
 AnalysisResult Session::RunSao(std::shared_ptr<const model::Model>* current,
@@ -599,41 +587,44 @@ AnalysisResult Session::RunSao(std::shared_ptr<const model::Model>* current,
                                const Origin& model_origin, const Origin& sao_origin,
                                model::State* state) {
   const std::shared_ptr<const model::Model> before = *current;
-  const model::Model& model = *before;
   AnalysisResult a;
   a.type = sao.type;
   a.method = MethodOf(sao);
   a.sao_index = sao_index;
   a.pos = sao.pos;
   a.start = *state;
-  a.messages = Unsupported(model, definition, sao);
+  const std::unique_ptr<analysis::Analysis> analysis = analysis::MakeAnalysis(sao.type);
+  if (!analysis) {
+    a.messages.push_back(analysis::NoAnalysisMessage(sao));
+    a.status = AnalysisStatus::kFailed;
+    return a;
+  }
+  ProgressReporter reporter(options_.progress, options_.progress_style, options_.clock);
+  ReporterObserver observer(&reporter);
+  analysis::AnalysisContext context = ContextFor(definition, continued);
+  context.progress = &observer;
+  const analysis::AnalysisInput input{*before, sao, a.start, context};
+  a.messages = analysis->Unsupported(input);
   if (!a.messages.empty()) {
     a.status = AnalysisStatus::kFailed;
     return a;
   }
   model::State next = *state;
   std::vector<model::State> restart_points;
-  const bool dynamic = deck::IsTimeDomain(sao.type);
   try {
-    switch (sao.type) {
-      case deck::SaoType::kDyn:
-        RunDynamic(model, sao, continued, *state, &a, &next, &restart_points);
-        break;
-      case deck::SaoType::kTsss:
-        RunTsss(model, sao, continued, *state, &a, &next, &restart_points);
-        break;
-      case deck::SaoType::kMode:
-        RunMode(model, sao, *state, &a, &next);
-        break;
-      case deck::SaoType::kChek:
-        RunCheck(model, sao, *state, &a, &next);
-        break;
-      default:
-        RunStatic(model, sao, continued, *state, &a, &next);
-        break;
+    analysis::AnalysisOutput out = analysis->Run(input);
+    static_cast<analysis::AnalysisSummary&>(a) = std::move(out.summary);
+    a.frames = std::move(out.frames);
+    next = std::move(out.state);
+    if (auto* td = std::get_if<analysis::TimeDomainDetail>(&out.detail)) {
+      restart_points = std::move(td->restart_points);
+      td->restart_points.clear();
+      a.model = std::move(td->grown_model);
+      td->grown_model.reset();
     }
+    a.detail = std::move(out.detail);
   } catch (const std::exception& e) {
-    // The solvers never throw; this is the last line of defence against a crash.
+    // The analyses never throw; this is the last line of defence against a crash.
     a.frames.clear();
     a.status = AnalysisStatus::kFailed;
     a.messages.push_back(std::string("internal error in the solver: ") + e.what());
@@ -653,147 +644,10 @@ AnalysisResult Session::RunSao(std::shared_ptr<const model::Model>* current,
   }
   *state = std::move(next);
   if (a.model) *current = a.model;
+  const bool dynamic = deck::IsTimeDomain(sao.type);
   Save(sao, title, model_origin, sao_origin, dynamic ? &restart_points : nullptr, before.get(),
        current->get(), &a);
   return a;
-}
-
-void Session::RunStatic(const model::Model& model, const deck::Sao& sao, bool continued,
-                        const model::State& start, AnalysisResult* a, model::State* next) {
-  solve::StaticContext context;
-  context.diags = options_.diags;
-  context.user_models = model.user_models.get();  // DRAG, CURU expressions (may be null)
-  // A continued DEAD or LIVE resumes at its restart record's load factor.
-  if (continued && start.time > 0.0 && start.time < 1.0) context.start_load_factor = start.time;
-  solve::StaticResult r = options_.solve_static(model, sao, context, start);
-  a->status = r.summary.status;
-  a->messages = std::move(r.summary.messages);
-  a->iterations = r.summary.iterations;
-  a->residual = r.summary.residual;
-  a->frames.reserve(r.frames.size());
-  for (solve::Frame& f : r.frames) {
-    Frame frame;
-    frame.state = std::move(f.state);
-    frame.state.time = f.load_factor;
-    frame.reactions = std::move(f.reactions);
-    a->frames.push_back(std::move(frame));
-  }
-  *next = std::move(r.state);
-}
-
-void Session::RunDynamic(const model::Model& model, const deck::Sao& sao, bool continued,
-                         const model::State& start, AnalysisResult* a, model::State* next,
-                         std::vector<model::State>* restart_points) {
-  solve::DynamicContext context;
-  context.diags = options_.diags;
-  context.user_models = model.user_models.get();
-  const bool continuation =
-      continued && continued_rest_ != nullptr && continued_rest_->type == deck::RestartType::kDyn;
-  context.continuation = continuation;
-  solve::DynamicOptions options = solve::DynamicOptions::FromSao(sao);
-  model::State from = start;
-  if (continuation) {
-    const deck::RestartRecord& rr = *continued_rest_;
-    // BETNEW of the REST record counts as given (FromSao only sees the TIME record's words).
-    if (rr.beta != 0.0) {
-      options.beta = rr.beta;
-      options.beta_given = true;
-    }
-    // A new DTT replaces the saved step control's step (reading: DTT is the step from here).
-    if (rr.time_step > 0.0) {
-      from.step_control.time_step = rr.time_step;
-      from.step_control.time_step_limit = rr.time_step;
-    }
-  }
-  ProgressReporter reporter(options_.progress, options_.progress_style, options_.clock);
-  const std::string label = "DYN (line " + std::to_string(sao.pos.line) + ")";
-  reporter.Begin(label, continuation ? start.time : options.t0, options.tmax);
-  context.progress = [&reporter](double t, double tmax) { return reporter.Update(t, tmax); };
-  solve::DynamicResult r = solve::SolveDynamic(model, sao, options, context, std::move(from));
-  reporter.End(r.state.time);
-  a->status = r.summary.status;
-  a->messages = std::move(r.summary.messages);
-  a->iterations = r.summary.iterations;
-  a->residual = r.summary.residual;
-  a->integrator = std::string(solve::ToString(r.method));
-  a->steps = r.steps;
-  a->min_dt = r.min_dt;
-  a->max_dt = r.max_dt;
-  TakeTimeDomainResult(&r, a, next, restart_points);
-}
-
-void Session::RunTsss(const model::Model& model, const deck::Sao& sao, bool continued,
-                      const model::State& start, AnalysisResult* a, model::State* next,
-                      std::vector<model::State>* restart_points) {
-  solve::StaticContext context;
-  context.diags = options_.diags;
-  context.user_models = model.user_models.get();
-  // REST TYPE LIVE of a record a TSSS saved continues that TSSS at the record's time.
-  context.continuation = continued;
-  ProgressReporter reporter(options_.progress, options_.progress_style, options_.clock);
-  const double t0 = continued ? start.time : (sao.time ? sao.time->t0 : 0.0);
-  const double tmax = sao.time ? sao.time->tmax : t0;
-  // SolveTsss has no progress callback: the start and the end are reported.
-  reporter.Begin("TSSS (line " + std::to_string(sao.pos.line) + ")", t0, tmax);
-  solve::TsssResult r = solve::SolveTsss(model, sao, context, start);
-  reporter.End(r.state.time);
-  a->status = r.summary.status;
-  a->messages = std::move(r.summary.messages);
-  a->iterations = r.summary.iterations;
-  a->residual = r.summary.residual;
-  a->steps = r.steps;
-  TakeTimeDomainResult(&r, a, next, restart_points);
-}
-
-void Session::RunMode(const model::Model& model, const deck::Sao& sao, const model::State& start,
-                      AnalysisResult* a, model::State* next) {
-  analysis::ModeContext context;
-  context.diags = options_.diags;
-  context.user_models = model.user_models.get();
-  analysis::ModeResult r = analysis::SolveModes(model, sao, context, start);
-  a->status = r.summary.status;
-  a->messages = std::move(r.summary.messages);
-  a->iterations = r.summary.iterations;
-  a->residual = r.summary.residual;
-  if (a->failed()) return;
-  a->mode_report = analysis::FormatModeReport(model, r);
-  a->mode_print_count = r.print_count;
-  if (r.write_file) {
-    ++mode_files_;
-    const std::string name = mode_files_ == 1 ? std::string("modes.txt")
-                                              : "modes_" + std::to_string(mode_files_) + ".txt";
-    if (!options_.output_dir.empty()) {
-      std::string why;
-      const std::string path = (std::filesystem::path(options_.output_dir) / name).string();
-      std::ofstream out(path, std::ios::binary | std::ios::trunc);
-      out << analysis::FormatModeShapeFile(model, r);
-      out.close();
-      if (out) {
-        a->mode_file = path;
-      } else {
-        a->messages.push_back("MSOL record: cannot write the mode-shape file '" + path + "'");
-      }
-    }
-  }
-  a->modes = std::move(r.modes);
-  *next = std::move(r.state);
-}
-
-void Session::RunCheck(const model::Model& model, const deck::Sao& sao, const model::State& start,
-                       AnalysisResult* a, model::State* next) {
-  analysis::CheckContext context;
-  context.diags = options_.diags;
-  context.previous = previous_type_;
-  analysis::CheckResult r = analysis::RunChecks(model, sao, context, start);
-  a->status = r.summary.status;
-  a->messages = std::move(r.summary.messages);
-  a->iterations = r.summary.iterations;
-  a->residual = r.summary.residual;
-  if (a->failed()) return;
-  a->check_table = analysis::CheckTable(r);
-  a->inventory_listing = std::move(r.inventory_listing);
-  a->checks = std::move(r.checks);
-  *next = start;
 }
 
 std::optional<SavedState::Growth> Session::GrowthOf(const model::Model* model) const {
