@@ -201,6 +201,7 @@ if(NOT SEADYN_CORE_ONLY)
     src/ros/input_gate.cc
     src/ros/attachment.cc
     src/ros/inputs.cc
+    src/ros/msg_conversion.cc
     src/ros/outputs.cc
     src/ros/live_model.cc
     src/ros/params.cc
@@ -232,7 +233,8 @@ if(NOT SEADYN_CORE_ONLY)
       test/ros/attachment_test.cc
       test/ros/inputs_test.cc
       test/ros/outputs_test.cc
-      test/ros/live_model_test.cc)
+      test/ros/live_model_test.cc
+      test/ros/msg_conversion_test.cc)
     target_link_libraries(seadyn_ros_tests seadyn_ros GTest::gtest_main)
     target_compile_definitions(seadyn_ros_tests PRIVATE ${SEADYN_TEST_DEFINES})
     target_compile_options(seadyn_ros_tests PRIVATE ${SEADYN_WARNINGS})

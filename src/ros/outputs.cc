@@ -7,24 +7,10 @@
 #include <cstdio>
 #include <limits>
 
+#include "seadyn/ros/msg_conversion.h"
+
 namespace seadyn::rosnode {
 namespace {
-
-geometry_msgs::Point ToPoint(const Eigen::Vector3d& v) {
-  geometry_msgs::Point p;
-  p.x = v.x();
-  p.y = v.y();
-  p.z = v.z();
-  return p;
-}
-
-geometry_msgs::Vector3 ToVector(const Eigen::Vector3d& v) {
-  geometry_msgs::Vector3 p;
-  p.x = v.x();
-  p.y = v.y();
-  p.z = v.z();
-  return p;
-}
 
 bool Finite(double v) { return std::isfinite(v); }
 
