@@ -205,6 +205,7 @@ if(NOT SEADYN_CORE_ONLY)
     src/ros/outputs.cc
     src/ros/live_model.cc
     src/ros/params.cc
+    src/ros/sim_clock.cc
     src/ros/node.cc
   )
   add_library(seadyn_ros ${SEADYN_ROS_SOURCES})
@@ -234,7 +235,8 @@ if(NOT SEADYN_CORE_ONLY)
       test/ros/inputs_test.cc
       test/ros/outputs_test.cc
       test/ros/live_model_test.cc
-      test/ros/msg_conversion_test.cc)
+      test/ros/msg_conversion_test.cc
+      test/ros/sim_clock_test.cc)
     target_link_libraries(seadyn_ros_tests seadyn_ros GTest::gtest_main)
     target_compile_definitions(seadyn_ros_tests PRIVATE ${SEADYN_TEST_DEFINES})
     target_compile_options(seadyn_ros_tests PRIVATE ${SEADYN_WARNINGS})
