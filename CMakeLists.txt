@@ -206,6 +206,10 @@ if(NOT SEADYN_CORE_ONLY)
     src/ros/live_model.cc
     src/ros/params.cc
     src/ros/sim_clock.cc
+    src/ros/live_inputs.cc
+    src/ros/diagnostics.cc
+    src/ros/state_publisher.cc
+    src/ros/services.cc
     src/ros/node.cc
   )
   add_library(seadyn_ros ${SEADYN_ROS_SOURCES})
@@ -236,7 +240,8 @@ if(NOT SEADYN_CORE_ONLY)
       test/ros/outputs_test.cc
       test/ros/live_model_test.cc
       test/ros/msg_conversion_test.cc
-      test/ros/sim_clock_test.cc)
+      test/ros/sim_clock_test.cc
+      test/ros/services_test.cc)
     target_link_libraries(seadyn_ros_tests seadyn_ros GTest::gtest_main)
     target_compile_definitions(seadyn_ros_tests PRIVATE ${SEADYN_TEST_DEFINES})
     target_compile_options(seadyn_ros_tests PRIVATE ${SEADYN_WARNINGS})
