@@ -210,6 +210,8 @@ if(NOT SEADYN_CORE_ONLY)
     src/ros/diagnostics.cc
     src/ros/state_publisher.cc
     src/ros/services.cc
+    src/ros/live_session.cc
+    src/ros/service_handlers.cc
     src/ros/node.cc
   )
   add_library(seadyn_ros ${SEADYN_ROS_SOURCES})

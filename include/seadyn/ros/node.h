@@ -1,9 +1,11 @@
 #pragma once
 /// \file
 /// seadyn_node: the live SEADYN model as a ROS node (also the nodelet seadyn/SeadynNodelet).
-/// Thin glue over LiveModel (live_model.h) and the free conversion and output functions
-/// (frames.h, input_gate.h, attachment.h, inputs.h, outputs.h). The topics, services and
-/// parameters are listed in config/seadyn.yaml and the README.
+/// The wiring: parameters (params.h), subscriptions, timers and service registration. The
+/// live model between callbacks is a LiveSession (live_session.h: the clock, sim_clock.h; the
+/// inputs, live_inputs.h; the outputs, state_publisher.h; diagnostics.h); the services are
+/// service_handlers.h over services.h; message conversion is msg_conversion.h. The topics,
+/// services and parameters are listed in config/seadyn.yaml and the README.
 ///
 /// Threads: inputs and stepping run on the node handle's queue (a timer at ~publish_rate, or
 /// back to back when ~realtime is false; under use_sim_time with ~realtime, every /clock
