@@ -209,9 +209,17 @@ if(NOT SEADYN_CORE_ONLY)
     src/ros/input_gate.cc
     src/ros/attachment.cc
     src/ros/inputs.cc
+    src/ros/msg_conversion.cc
     src/ros/outputs.cc
     src/ros/live_model.cc
     src/ros/params.cc
+    src/ros/sim_clock.cc
+    src/ros/live_inputs.cc
+    src/ros/diagnostics.cc
+    src/ros/state_publisher.cc
+    src/ros/services.cc
+    src/ros/live_session.cc
+    src/ros/service_handlers.cc
     src/ros/node.cc
   )
   add_library(seadyn_ros ${SEADYN_ROS_SOURCES})
@@ -240,7 +248,10 @@ if(NOT SEADYN_CORE_ONLY)
       test/ros/attachment_test.cc
       test/ros/inputs_test.cc
       test/ros/outputs_test.cc
-      test/ros/live_model_test.cc)
+      test/ros/live_model_test.cc
+      test/ros/msg_conversion_test.cc
+      test/ros/sim_clock_test.cc
+      test/ros/services_test.cc)
     target_link_libraries(seadyn_ros_tests seadyn_ros GTest::gtest_main)
     target_compile_definitions(seadyn_ros_tests PRIVATE ${SEADYN_TEST_DEFINES})
     target_compile_options(seadyn_ros_tests PRIVATE ${SEADYN_WARNINGS})
