@@ -78,6 +78,18 @@ class DeckReader {
   };
 
   void OnRecord(RawRecord&& rec);
+  /// The record after NEW. Returns false when it is to be read as the PROB or REST record.
+  bool OnNewTitle(const RawRecord& rec, const std::string& word);
+  /// PROB or REST after a title (or while recovering at the problem level).
+  void OnExpectProblem(const RawRecord& rec, const std::string& word);
+  /// The PROB data record. Returns false (the record untouched) when it is to be read as
+  /// problem data.
+  bool OnProbData(RawRecord& rec, const std::string& word);
+  /// A problem-level record with a keyword: an SAO flag or a data set flag. Returns false
+  /// for any other keyword.
+  bool OnProblemFlag(const RawRecord& rec, const std::string& word);
+  /// A record of the problem data sets (section 6).
+  void OnProblemData(RawRecord&& rec, const std::string& word);
   bool CheckFlagOnly(const RawRecord& rec, const std::string& flag);
   void StartProblem(const RawRecord& rec, bool restart);
   /// Handles an SAO flag at the problem level or inside an SAO. Returns false if not a flag.
@@ -188,84 +200,17 @@ void DeckReader::OnRecord(RawRecord&& rec) {
       }
       return;
 
-    case Mode::kExpectNewTitle: {
-      const Word* w1 = rec.Find(1);
-      if (w1 != nullptr && w1->kind == WordKind::kString) {
-        titles_.push_back({rec.pos.line, w1->text});
-        for (const Word& w : rec.words) {
-          if (w.position > 1 && !w.empty()) {
-            diags_->Error(w.pos, "the title record after NEW holds only its string: found " +
-                                     DescribeWord(&w) + " in word " + std::to_string(w.position));
-            break;
-          }
-        }
-        mode_ = Mode::kExpectProblem;
-        return;
-      }
-      diags_->Error(rec.pos,
-                    "NEW must be followed by one title record in apostrophes, e.g. "
-                    "'SECOND PROBLEM' (section 7.5); found " +
-                        DescribeWord(w1));
-      mode_ = Mode::kExpectProblem;
-      if (!MatchesKeyword(word, "PROB") && !MatchesKeyword(word, "REST")) {
-        // Take the record as the (badly delimited) title, so that PROB or REST on the next
-        // record does not give a second error.
-        std::string title;
-        for (const Word& w : rec.words) {
-          if (!title.empty()) title += ' ';
-          title += w.text;
-        }
-        titles_.push_back({rec.pos.line, title});
-        return;
-      }
+    case Mode::kExpectNewTitle:
+      if (OnNewTitle(rec, word)) return;
       [[fallthrough]];
-    }
 
     case Mode::kExpectProblem:
     case Mode::kSkipToProblem:
-      if (MatchesKeyword(word, "PROB") || MatchesKeyword(word, "REST")) {
-        CheckFlagOnly(rec, word);
-        StartProblem(rec, MatchesKeyword(word, "REST"));
-        return;
-      }
-      if (mode_ == Mode::kSkipToProblem) {
-        if (MatchSaoFlag(word) == SaoFlag::kNew) mode_ = Mode::kExpectNewTitle;
-        if (MatchSaoFlag(word) == SaoFlag::kEnd) mode_ = Mode::kEnded;
-        return;
-      }
-      {
-        std::string msg = "expected PROB or REST after the title record set (section 6), found " +
-                          DescribeWord(rec.Find(1));
-        if (!word.empty() && FindKeyword(word, {"PROB", "REST"}) < 0) {
-          const std::string s = SuggestKeyword(word, {"PROB", "REST"});
-          if (!s.empty()) msg += " (did you mean " + s + "?)";
-        }
-        diags_->Error(rec.pos, msg);
-      }
-      mode_ = MatchSaoFlag(word) == SaoFlag::kEnd ? Mode::kEnded : Mode::kSkipToProblem;
+      OnExpectProblem(rec, word);
       return;
 
     case Mode::kProbData:
-      if (word.empty()) {
-        problem_.definition.prob = ParseProbRecord(std::move(rec), diags_);
-        mode_ = Mode::kProblemData;
-        {
-          // NODE and ELEM records usually number NN and NE: reserve (capped, since a typo
-          // in NN must not allocate gigabytes; the builder refuses absurd sizes).
-          constexpr int kMaxReserve = 10'000'000;
-          const int nn = std::clamp(problem_.definition.prob.nodes, 0, kMaxReserve);
-          const int ne = std::clamp(problem_.definition.prob.elements, 0, kMaxReserve);
-          ReserveLarge(&problem_.definition.node, static_cast<std::size_t>(nn));
-          ReserveLarge(&problem_.definition.elem, static_cast<std::size_t>(ne));
-          ReserveLarge(&problem_.definition.order, static_cast<std::size_t>(nn) + ne);
-        }
-        return;
-      }
-      diags_->Error(rec.pos,
-                    "PROB must be followed by its data record (NN, NE, IDIR, JDYN, "
-                    "IPRO, INDRAG, GRAV, NSFILE; section 6.3), found " +
-                        DescribeWord(rec.Find(1)));
-      mode_ = Mode::kProblemData;
+      if (OnProbData(rec, word)) return;
       break;  // handle the record as problem data
 
     case Mode::kRestData:
@@ -296,25 +241,107 @@ void DeckReader::OnRecord(RawRecord&& rec) {
     case Mode::kProblemData:
       break;
   }
+  OnProblemData(std::move(rec), word);
+}
 
+bool DeckReader::OnNewTitle(const RawRecord& rec, const std::string& word) {
+  const Word* w1 = rec.Find(1);
+  if (w1 != nullptr && w1->kind == WordKind::kString) {
+    titles_.push_back({rec.pos.line, w1->text});
+    for (const Word& w : rec.words) {
+      if (w.position > 1 && !w.empty()) {
+        diags_->Error(w.pos, "the title record after NEW holds only its string: found " +
+                                 DescribeWord(&w) + " in word " + std::to_string(w.position));
+        break;
+      }
+    }
+    mode_ = Mode::kExpectProblem;
+    return true;
+  }
+  diags_->Error(rec.pos,
+                "NEW must be followed by one title record in apostrophes, e.g. "
+                "'SECOND PROBLEM' (section 7.5); found " +
+                    DescribeWord(w1));
+  mode_ = Mode::kExpectProblem;
+  if (MatchesKeyword(word, "PROB") || MatchesKeyword(word, "REST")) return false;
+  // Take the record as the (badly delimited) title, so that PROB or REST on the next record
+  // does not give a second error.
+  std::string title;
+  for (const Word& w : rec.words) {
+    if (!title.empty()) title += ' ';
+    title += w.text;
+  }
+  titles_.push_back({rec.pos.line, title});
+  return true;
+}
+
+void DeckReader::OnExpectProblem(const RawRecord& rec, const std::string& word) {
+  if (MatchesKeyword(word, "PROB") || MatchesKeyword(word, "REST")) {
+    CheckFlagOnly(rec, word);
+    StartProblem(rec, MatchesKeyword(word, "REST"));
+    return;
+  }
+  if (mode_ == Mode::kSkipToProblem) {
+    if (MatchSaoFlag(word) == SaoFlag::kNew) mode_ = Mode::kExpectNewTitle;
+    if (MatchSaoFlag(word) == SaoFlag::kEnd) mode_ = Mode::kEnded;
+    return;
+  }
+  std::string msg = "expected PROB or REST after the title record set (section 6), found " +
+                    DescribeWord(rec.Find(1));
+  if (!word.empty() && FindKeyword(word, {"PROB", "REST"}) < 0) {
+    const std::string s = SuggestKeyword(word, {"PROB", "REST"});
+    if (!s.empty()) msg += " (did you mean " + s + "?)";
+  }
+  diags_->Error(rec.pos, msg);
+  mode_ = MatchSaoFlag(word) == SaoFlag::kEnd ? Mode::kEnded : Mode::kSkipToProblem;
+}
+
+bool DeckReader::OnProbData(RawRecord& rec, const std::string& word) {
+  if (word.empty()) {
+    problem_.definition.prob = ParseProbRecord(std::move(rec), diags_);
+    mode_ = Mode::kProblemData;
+    // NODE and ELEM records usually number NN and NE: reserve (capped, since a typo in NN
+    // must not allocate gigabytes; the builder refuses absurd sizes).
+    constexpr int kMaxReserve = 10'000'000;
+    const int nn = std::clamp(problem_.definition.prob.nodes, 0, kMaxReserve);
+    const int ne = std::clamp(problem_.definition.prob.elements, 0, kMaxReserve);
+    ReserveLarge(&problem_.definition.node, static_cast<std::size_t>(nn));
+    ReserveLarge(&problem_.definition.elem, static_cast<std::size_t>(ne));
+    ReserveLarge(&problem_.definition.order, static_cast<std::size_t>(nn) + ne);
+    return true;
+  }
+  diags_->Error(rec.pos,
+                "PROB must be followed by its data record (NN, NE, IDIR, JDYN, "
+                "IPRO, INDRAG, GRAV, NSFILE; section 6.3), found " +
+                    DescribeWord(rec.Find(1)));
+  mode_ = Mode::kProblemData;
+  return false;
+}
+
+bool DeckReader::OnProblemFlag(const RawRecord& rec, const std::string& word) {
+  if (OnSaoFlag(rec, word)) return true;
+  const int set = FindKeyword(word, DataSetKeywords());
+  if (set >= 0) {
+    CheckFlagOnly(rec, word);
+    set_ = static_cast<DataSet>(set);
+    user_set_.reset();
+    skip_data_ = false;
+    return true;
+  }
+  if (const std::optional<UserModelKind> kind = FindUserModelKeyword(word)) {
+    CheckFlagOnly(rec, word);
+    set_.reset();
+    user_set_ = kind;
+    skip_data_ = false;
+    return true;
+  }
+  return false;
+}
+
+void DeckReader::OnProblemData(RawRecord&& rec, const std::string& word) {
   // Problem data sets (section 6).
   if (!word.empty()) {
-    if (OnSaoFlag(rec, word)) return;
-    const int set = FindKeyword(word, DataSetKeywords());
-    if (set >= 0) {
-      CheckFlagOnly(rec, word);
-      set_ = static_cast<DataSet>(set);
-      user_set_.reset();
-      skip_data_ = false;
-      return;
-    }
-    if (const std::optional<UserModelKind> kind = FindUserModelKeyword(word)) {
-      CheckFlagOnly(rec, word);
-      set_.reset();
-      user_set_ = kind;
-      skip_data_ = false;
-      return;
-    }
+    if (OnProblemFlag(rec, word)) return;
     skip_data_ = true;
     set_.reset();
     user_set_.reset();
