@@ -185,150 +185,180 @@ std::string DescribeLaw(const physics::MaterialLaw& law) {
   return out;
 }
 
-std::string EchoModel(const deck::ProblemDefinition& def, const model::BuildResult& built) {
-  const model::Model& m = built.model;
-  const model::State& s = built.state;
-  const bool slopes = m.flags.echo == model::InputEcho::kEchoWithSlopes;
-  std::string out;
-  const model::Gravity& g = m.flags.gravity;
-  out += "\n GRAVITY: ";
+void EchoGravity(const model::Gravity& g, std::string* out) {
+  *out += "\n GRAVITY: ";
   if (g.active()) {
-    out += std::string(g.sign > 0 ? "+" : "-") + "XYZ"[g.axis] + " direction, " +
-           Num(g.acceleration) + " (L/T^2)\n";
+    *out += std::string(g.sign > 0 ? "+" : "-") + "XYZ"[g.axis] + " direction, " +
+            Num(g.acceleration) + " (L/T^2)\n";
   } else {
-    out += "none (IDIR = 0)\n";
+    *out += "none (IDIR = 0)\n";
   }
+}
 
-  out += "\n NODES (" + std::to_string(m.node_count()) + ", of which " +
-         std::to_string(m.slave_count) + " slaves)\n";
-  out += "     NODE            X            Y            Z  FIX  ORIGIN\n";
+void EchoNodes(const deck::ProblemDefinition& def, const model::Model& m, std::string* out) {
+  *out += "\n NODES (" + std::to_string(m.node_count()) + ", of which " +
+          std::to_string(m.slave_count) + " slaves)\n";
+  *out += "     NODE            X            Y            Z  FIX  ORIGIN\n";
   for (const model::Node& n : m.nodes) {
-    out += Pad(std::to_string(n.id.number), 9);
-    for (int k = 0; k < 3; ++k) out += Pad(Fmt("%.6g", n.position[k]), 13);
-    out += "  ";
-    for (model::Constraint c : n.constraints) out += ConstraintChar(c);
-    out += "  " + NodeOrigin(def, n);
+    *out += Pad(std::to_string(n.id.number), 9);
+    for (int k = 0; k < 3; ++k) *out += Pad(Fmt("%.6g", n.position[k]), 13);
+    *out += "  ";
+    for (model::Constraint c : n.constraints) *out += ConstraintChar(c);
+    *out += "  " + NodeOrigin(def, n);
     if (n.role == model::NodeRole::kSlave)
-      out += ", slave of node " + std::to_string(n.master.number);
-    if (n.role == model::NodeRole::kBodyAngle) out += ", angles (radians)";
-    out += "\n";
+      *out += ", slave of node " + std::to_string(n.master.number);
+    if (n.role == model::NodeRole::kBodyAngle) *out += ", angles (radians)";
+    *out += "\n";
   }
+}
 
-  out += "\n ELEMENTS (" + std::to_string(m.element_count()) +
-         "; initial state ISIGO = " + std::to_string(static_cast<int>(m.initial_state)) + ")\n";
-  out += "     ELEM  NODE1  NODE2   MAT  KOMP       LENGTH  UNSTRETCHED      TENSION";
-  if (slopes) out += "   SLOPE(deg)  TRANSIT(T)";
-  out += "  ORIGIN\n";
+/// The SLOPE(deg) and TRANSIT(T) columns of an element ("-" where they do not apply).
+std::string ElementSlopeAndTransit(const model::Model& m, const model::State& s,
+                                   const model::Element& e) {
+  const model::Gravity& g = m.flags.gravity;
+  const int i = e.id.index();
+  const model::Material& mat = m.material_of(e);
+  const Eigen::Vector3d d = m.node(e.nodes[1]).position - m.node(e.nodes[0]).position;
+  const double len = d.norm();
+  std::string slope = "-";
+  std::string transit = "-";
+  if (len > 0 && g.active()) {
+    const double rise = d.dot(g.up());
+    slope = Fmt("%.3f", std::asin(std::clamp(rise / len, -1.0, 1.0)) * 180.0 / kPi);
+    const double l0 = s.unstretched_lengths[i];
+    const double strain = l0 > 0 ? (len - l0) / l0 : 0.0;
+    // EA at the initial strain; for a slack or unstrained element, at the onset of tension.
+    const double ea = mat.law.Stiffness(strain > 0 ? strain : 1e-12);
+    double gamma_ref = 0.0;
+    if (!m.fluids.empty() && mat.fluid_index < static_cast<int>(m.fluids.size())) {
+      gamma_ref = m.fluids[mat.fluid_index].specific_weight;
+    }
+    const double mass =
+        (mat.weight + gamma_ref * kPi * mat.diameter * mat.diameter / 4.0) / g.acceleration;
+    if (ea > 0 && mass > 0) transit = Num(len / std::sqrt(ea / mass));
+  }
+  return Pad(slope, 13) + Pad(transit, 12);
+}
+
+void EchoElements(const deck::ProblemDefinition& def, const model::Model& m, const model::State& s,
+                  std::string* out) {
+  const bool slopes = m.flags.echo == model::InputEcho::kEchoWithSlopes;
+  *out += "\n ELEMENTS (" + std::to_string(m.element_count()) +
+          "; initial state ISIGO = " + std::to_string(static_cast<int>(m.initial_state)) + ")\n";
+  *out += "     ELEM  NODE1  NODE2   MAT  KOMP       LENGTH  UNSTRETCHED      TENSION";
+  if (slopes) *out += "   SLOPE(deg)  TRANSIT(T)";
+  *out += "  ORIGIN\n";
   for (const model::Element& e : m.elements) {
     const int i = e.id.index();
     const model::Material& mat = m.material_of(e);
-    out += Pad(std::to_string(e.id.number), 9) + Pad(std::to_string(e.nodes[0].number), 7) +
-           Pad(std::to_string(e.nodes[1].number), 7) + Pad(std::to_string(mat.number), 6) +
-           Pad(std::to_string(static_cast<int>(e.kind)), 6) + Pad(Num(e.initial_length), 13) +
-           Pad(Num(s.unstretched_lengths[i]), 13) + Pad(Num(s.tensions[i]), 13);
-    if (slopes) {
-      const Eigen::Vector3d d = m.node(e.nodes[1]).position - m.node(e.nodes[0]).position;
-      const double len = d.norm();
-      std::string slope = "-";
-      std::string transit = "-";
-      if (len > 0 && g.active()) {
-        const double rise = d.dot(g.up());
-        slope = Fmt("%.3f", std::asin(std::clamp(rise / len, -1.0, 1.0)) * 180.0 / kPi);
-        const double l0 = s.unstretched_lengths[i];
-        const double strain = l0 > 0 ? (len - l0) / l0 : 0.0;
-        // EA at the initial strain; for a slack or unstrained element, at the onset of tension.
-        const double ea = mat.law.Stiffness(strain > 0 ? strain : 1e-12);
-        double gamma_ref = 0.0;
-        if (!m.fluids.empty() && mat.fluid_index < static_cast<int>(m.fluids.size())) {
-          gamma_ref = m.fluids[mat.fluid_index].specific_weight;
-        }
-        const double mass =
-            (mat.weight + gamma_ref * kPi * mat.diameter * mat.diameter / 4.0) / g.acceleration;
-        if (ea > 0 && mass > 0) transit = Num(len / std::sqrt(ea / mass));
-      }
-      out += Pad(slope, 13) + Pad(transit, 12);
-    }
-    out += "  " + std::string(e.source.generated ? "generated after " : "") + "ELEM record " +
-           std::to_string(def.elem[e.source.record_index].ordinal) + "\n";
+    *out += Pad(std::to_string(e.id.number), 9) + Pad(std::to_string(e.nodes[0].number), 7) +
+            Pad(std::to_string(e.nodes[1].number), 7) + Pad(std::to_string(mat.number), 6) +
+            Pad(std::to_string(static_cast<int>(e.kind)), 6) + Pad(Num(e.initial_length), 13) +
+            Pad(Num(s.unstretched_lengths[i]), 13) + Pad(Num(s.tensions[i]), 13);
+    if (slopes) *out += ElementSlopeAndTransit(m, s, e);
+    *out += "  " + std::string(e.source.generated ? "generated after " : "") + "ELEM record " +
+            std::to_string(def.elem[e.source.record_index].ordinal) + "\n";
   }
+}
 
+void EchoMaterialsAndFluids(const model::Model& m, std::string* out) {
   if (!m.materials.empty()) {
-    out +=
+    *out +=
         "\n MATERIALS\n      MAT  IDRG         DIAM           G3  MED   CAMC       TENULT  LAW\n";
     for (const model::Material& mat : m.materials) {
-      out += Pad(std::to_string(mat.number), 9) + Pad(std::to_string(mat.drag_code), 6) +
-             Pad(Num(mat.diameter), 13) + Pad(Num(mat.weight), 13) +
-             Pad(std::to_string(mat.fluid_index + 1), 5) + Pad(Num(mat.added_mass_coefficient), 7) +
-             Pad(Num(mat.ultimate_tension), 13) + "  " + DescribeLaw(mat.law) + "\n";
+      *out += Pad(std::to_string(mat.number), 9) + Pad(std::to_string(mat.drag_code), 6) +
+              Pad(Num(mat.diameter), 13) + Pad(Num(mat.weight), 13) +
+              Pad(std::to_string(mat.fluid_index + 1), 5) +
+              Pad(Num(mat.added_mass_coefficient), 7) + Pad(Num(mat.ultimate_tension), 13) + "  " +
+              DescribeLaw(mat.law) + "\n";
     }
   }
   if (!m.fluids.empty()) {
-    out += "\n FLUIDS\n    FLUID      SURFACE    VISCOSITY  SPEC.WEIGHT\n";
+    *out += "\n FLUIDS\n    FLUID      SURFACE    VISCOSITY  SPEC.WEIGHT\n";
     for (std::size_t i = 0; i < m.fluids.size(); ++i) {
       const model::Fluid& f = m.fluids[i];
-      out += Pad(std::to_string(i + 1), 9) + Pad(f.surface_given ? Num(f.surface) : "-", 13) +
-             Pad(Num(f.viscosity), 13) + Pad(Num(f.specific_weight), 13) + "\n";
+      *out += Pad(std::to_string(i + 1), 9) + Pad(f.surface_given ? Num(f.surface) : "-", 13) +
+              Pad(Num(f.viscosity), 13) + Pad(Num(f.specific_weight), 13) + "\n";
     }
   }
-  if (!m.bodies.empty()) {
-    out += "\n BODIES\n     BODY  IDRB          ADM          DBU         BLEN   BAMC  MEDMB\n";
-    for (const model::Body& b : m.bodies) {
-      out += Pad(std::to_string(b.number), 9) + Pad(std::to_string(b.drag_code), 6) +
-             Pad(Num(b.buoyancy), 13) + Pad(Num(b.diameter), 13) + Pad(Num(b.length), 13) +
-             Pad(Num(b.added_mass_coefficient), 7) + Pad(std::to_string(b.fluid_index + 1), 7) +
-             "\n";
-    }
-    out += "\n BODY LOCATIONS\n";
-    for (const model::BodyLocation& l : m.body_locations) {
-      out += "     body " + std::to_string(m.bodies[l.body_index].number) + " at node " +
-             std::to_string(l.node.number) + (l.mooring_buoy ? " (mooring buoy)" : "") + "\n";
+}
+
+void EchoBodies(const model::Model& m, std::string* out) {
+  if (m.bodies.empty()) return;
+  *out += "\n BODIES\n     BODY  IDRB          ADM          DBU         BLEN   BAMC  MEDMB\n";
+  for (const model::Body& b : m.bodies) {
+    *out += Pad(std::to_string(b.number), 9) + Pad(std::to_string(b.drag_code), 6) +
+            Pad(Num(b.buoyancy), 13) + Pad(Num(b.diameter), 13) + Pad(Num(b.length), 13) +
+            Pad(Num(b.added_mass_coefficient), 7) + Pad(std::to_string(b.fluid_index + 1), 7) +
+            "\n";
+  }
+  *out += "\n BODY LOCATIONS\n";
+  for (const model::BodyLocation& l : m.body_locations) {
+    *out += "     body " + std::to_string(m.bodies[l.body_index].number) + " at node " +
+            std::to_string(l.node.number) + (l.mooring_buoy ? " (mooring buoy)" : "") + "\n";
+  }
+}
+
+void EchoLimits(const model::Model& m, std::string* out) {
+  if (m.limits.empty()) return;
+  *out += "\n LIMIT SETS\n    LIMIT       CORDLM        TOLIM       RELFAC  JANCR\n";
+  for (const model::LimitSet& l : m.limits) {
+    *out += Pad(std::to_string(l.number), 9) + Pad(Num(l.coordinate), 13) +
+            Pad(Num(l.tolerance), 13) + Pad(Num(l.release_factor), 13) +
+            Pad(std::to_string(static_cast<int>(l.kind)), 7) + "\n";
+    if (l.elastic()) {  // our extension, LIMI words 6 to 9
+      *out += "         elastic seabed: KBOT " + Num(l.seabed_stiffness) + ", CBOT " +
+              Num(l.seabed_damping) + ", FRIC " + Num(l.friction) + ", VFRIC " +
+              Num(l.friction_velocity) + "\n";
     }
   }
-  if (!m.limits.empty()) {
-    out += "\n LIMIT SETS\n    LIMIT       CORDLM        TOLIM       RELFAC  JANCR\n";
-    for (const model::LimitSet& l : m.limits) {
-      out += Pad(std::to_string(l.number), 9) + Pad(Num(l.coordinate), 13) +
-             Pad(Num(l.tolerance), 13) + Pad(Num(l.release_factor), 13) +
-             Pad(std::to_string(static_cast<int>(l.kind)), 7) + "\n";
-      if (l.elastic()) {  // our extension, LIMI words 6 to 9
-        out += "         elastic seabed: KBOT " + Num(l.seabed_stiffness) + ", CBOT " +
-               Num(l.seabed_damping) + ", FRIC " + Num(l.friction) + ", VFRIC " +
-               Num(l.friction_velocity) + "\n";
-      }
-    }
-    out += "\n LIMIT LOCATIONS\n";
-    for (const model::LimitLocation& l : m.limit_locations) {
-      const char* src = l.source == model::LimitSource::kLloc   ? "LLOC"
-                        : l.source == model::LimitSource::kBloc ? "BLOC"
-                                                                : "LINE LIMCAT";
-      out += "     node " + std::to_string(l.node.number) + ": limit set " +
-             std::to_string(m.limits[l.limit_index].number) + " (" + src + ")\n";
-    }
+  *out += "\n LIMIT LOCATIONS\n";
+  for (const model::LimitLocation& l : m.limit_locations) {
+    const char* src = l.source == model::LimitSource::kLloc   ? "LLOC"
+                      : l.source == model::LimitSource::kBloc ? "BLOC"
+                                                              : "LINE LIMCAT";
+    *out += "     node " + std::to_string(l.node.number) + ": limit set " +
+            std::to_string(m.limits[l.limit_index].number) + " (" + src + ")\n";
   }
+}
+
+void EchoFlowsAndTimeFunctions(const model::Model& m, std::string* out) {
   if (!m.flows.empty()) {
-    out += "\n FLOW FIELDS\n";
+    *out += "\n FLOW FIELDS\n";
     for (const model::FlowField& f : m.flows) {
-      out += "     field " + std::to_string(f.number) + ": code " + std::to_string(f.code) +
-             (f.code == 1  ? " (uniform)"
-              : f.code < 0 ? " (user)"
-                           : "") +
-             ", velocity " + Num(f.parameters[0]) + " " + Num(f.parameters[1]) + " " +
-             Num(f.parameters[2]) + "\n";
+      *out += "     field " + std::to_string(f.number) + ": code " + std::to_string(f.code) +
+              (f.code == 1  ? " (uniform)"
+               : f.code < 0 ? " (user)"
+                            : "") +
+              ", velocity " + Num(f.parameters[0]) + " " + Num(f.parameters[1]) + " " +
+              Num(f.parameters[2]) + "\n";
     }
   }
   if (!m.time_functions.empty()) {
-    out += "\n TIME FUNCTIONS\n";
+    *out += "\n TIME FUNCTIONS\n";
     for (const model::TimeFunction& f : m.time_functions) {
-      out += "     function " + std::to_string(f.number) + ": code " + std::to_string(f.code) +
-             ", parameters";
+      *out += "     function " + std::to_string(f.number) + ": code " + std::to_string(f.code) +
+              ", parameters";
       int last = 0;
       for (int k = 0; k < 20; ++k) {
         if (f.parameters[k] != 0.0) last = k + 1;
       }
-      for (int k = 0; k < std::max(last, 1); ++k) out += " " + Num(f.parameters[k]);
-      out += "\n";
+      for (int k = 0; k < std::max(last, 1); ++k) *out += " " + Num(f.parameters[k]);
+      *out += "\n";
     }
   }
+}
+
+std::string EchoModel(const deck::ProblemDefinition& def, const model::BuildResult& built) {
+  const model::Model& m = built.model;
+  std::string out;
+  EchoGravity(m.flags.gravity, &out);
+  EchoNodes(def, m, &out);
+  EchoElements(def, m, built.state, &out);
+  EchoMaterialsAndFluids(m, &out);
+  EchoBodies(m, &out);
+  EchoLimits(m, &out);
+  EchoFlowsAndTimeFunctions(m, &out);
   return out;
 }
 
