@@ -439,99 +439,158 @@ std::vector<std::vector<int>> Chains(const PFrame& f) {
   return chains;
 }
 
-Figure ConfigFigure(const PProblem& p, const PAnalysis& a, const PlotOptions& o) {
-  const std::vector<std::size_t> picked = PickFrames(a.frames.size(), o.max_frames);
-  // Extents of every drawn node.
-  std::array<double, 3> lo, hi;
-  lo.fill(std::numeric_limits<double>::infinity());
-  hi.fill(-std::numeric_limits<double>::infinity());
+/// The bounding box of the drawn nodes: per axis its low and high values and its extent
+/// (0 for an axis without finite values).
+struct Box {
+  std::array<double, 3> lo, hi, ext;
+  double E(int k) const { return ext[static_cast<std::size_t>(k)]; }
+  double C(int k) const {
+    return 0.5 * (lo[static_cast<std::size_t>(k)] + hi[static_cast<std::size_t>(k)]);
+  }
+};
+
+Box NodeBox(const PAnalysis& a, const std::vector<std::size_t>& picked) {
+  Box b;
+  b.lo.fill(std::numeric_limits<double>::infinity());
+  b.hi.fill(-std::numeric_limits<double>::infinity());
   for (std::size_t fi : picked) {
     for (const PNode& n : a.frames[fi].nodes) {
       for (std::size_t k = 0; k < 3; ++k) {
         if (!std::isfinite(n.x[k])) continue;
-        lo[k] = std::min(lo[k], n.x[k]);
-        hi[k] = std::max(hi[k], n.x[k]);
+        b.lo[k] = std::min(b.lo[k], n.x[k]);
+        b.hi[k] = std::max(b.hi[k], n.x[k]);
       }
     }
   }
-  std::array<double, 3> ext;
   for (std::size_t k = 0; k < 3; ++k) {
-    if (!(lo[k] <= hi[k])) lo[k] = hi[k] = 0;
-    ext[k] = hi[k] - lo[k];
+    if (!(b.lo[k] <= b.hi[k])) b.lo[k] = b.hi[k] = 0;
+    b.ext[k] = b.hi[k] - b.lo[k];
   }
-  // Panel axes: (h, v) upper, (h, w) lower.
+  return b;
+}
+
+/// The axes of the configuration panels: (h, v) upper, (h, w) lower.
+struct ConfigAxes {
   int h = 0, v = 1, w = 2;
+};
+
+ConfigAxes ChooseConfigAxes(const PProblem& p, const Box& box) {
+  ConfigAxes ax;
   if (p.gravity_axis >= 0) {
-    v = p.gravity_axis;
-    const int a1 = (v + 1) % 3, a2 = (v + 2) % 3;
+    ax.v = p.gravity_axis;
+    const int a1 = (ax.v + 1) % 3, a2 = (ax.v + 2) % 3;
     const int first = std::min(a1, a2), second = std::max(a1, a2);
-    h = ext[static_cast<std::size_t>(second)] > ext[static_cast<std::size_t>(first)] ? second
-                                                                                     : first;
-    w = h == first ? second : first;
+    ax.h = box.E(second) > box.E(first) ? second : first;
+    ax.w = ax.h == first ? second : first;
   } else {
     std::array<int, 3> order = {0, 1, 2};
-    std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
-      return ext[static_cast<std::size_t>(x)] > ext[static_cast<std::size_t>(y)];
-    });
-    h = order[0];
-    v = order[1];
-    w = order[2];
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return box.E(x) > box.E(y); });
+    ax.h = order[0];
+    ax.v = order[1];
+    ax.w = order[2];
   }
-  const auto E = [&](int k) { return ext[static_cast<std::size_t>(k)]; };
-  const auto C = [&](int k) {
-    return 0.5 * (lo[static_cast<std::size_t>(k)] + hi[static_cast<std::size_t>(k)]);
-  };
-  const double width = o.width;
+  return ax;
+}
+
+/// The elevation (`up`) and plan panels, at the same scale in both panels and both
+/// directions. Returns the figure's height.
+double LayoutConfigPanels(const PProblem& p, const Box& box, const ConfigAxes& ax, double width,
+                          Panel* up, Panel* plan) {
+  const int h = ax.h, v = ax.v, w = ax.w;
   const double pw = width - kLeft - kRight;
   constexpr double kMaxPanelH = 440, kMinPanelH = 150;
-  double span = std::max({E(h), E(v), E(w)});
+  double span = std::max({box.E(h), box.E(v), box.E(w)});
   if (span <= 0) span = 1;
   // The scale (pixels per unit), the same in both panels and both directions.
-  double s = pw / (1.08 * std::max(E(h), 1e-9 * span));
-  if (E(v) > 0) s = std::min(s, kMaxPanelH / (1.08 * E(v)));
-  if (E(w) > 0) s = std::min(s, kMaxPanelH / (1.08 * E(w)));
+  double s = pw / (1.08 * std::max(box.E(h), 1e-9 * span));
+  if (box.E(v) > 0) s = std::min(s, kMaxPanelH / (1.08 * box.E(v)));
+  if (box.E(w) > 0) s = std::min(s, kMaxPanelH / (1.08 * box.E(w)));
   if (!(s > 0) || !std::isfinite(s)) s = pw / (1.08 * span);
-  const double ph1 = std::clamp(1.08 * E(v) * s, kMinPanelH, kMaxPanelH);
-  const double ph2 = std::clamp(1.08 * E(w) * s, kMinPanelH, kMaxPanelH);
-  const double height = kTitleH + ph1 + kGap + ph2 + kBottom;
+  const double ph1 = std::clamp(1.08 * box.E(v) * s, kMinPanelH, kMaxPanelH);
+  const double ph2 = std::clamp(1.08 * box.E(w) * s, kMinPanelH, kMaxPanelH);
 
-  Panel up, plan;
-  up.px = plan.px = kLeft;
-  up.pw = plan.pw = pw;
-  up.py = kTitleH;
-  up.ph = ph1;
-  plan.py = kTitleH + ph1 + kGap;
-  plan.ph = ph2;
-  up.x0 = plan.x0 = C(h) - pw / s / 2;
-  up.x1 = plan.x1 = C(h) + pw / s / 2;
-  up.y0 = C(v) - ph1 / s / 2;
-  up.y1 = C(v) + ph1 / s / 2;
-  plan.y0 = C(w) - ph2 / s / 2;
-  plan.y1 = C(w) + ph2 / s / 2;
+  up->px = plan->px = kLeft;
+  up->pw = plan->pw = pw;
+  up->py = kTitleH;
+  up->ph = ph1;
+  plan->py = kTitleH + ph1 + kGap;
+  plan->ph = ph2;
+  up->x0 = plan->x0 = box.C(h) - pw / s / 2;
+  up->x1 = plan->x1 = box.C(h) + pw / s / 2;
+  up->y0 = box.C(v) - ph1 / s / 2;
+  up->y1 = box.C(v) + ph1 / s / 2;
+  plan->y0 = box.C(w) - ph2 / s / 2;
+  plan->y1 = box.C(w) + ph2 / s / 2;
   // Up the page against gravity: with gravity along +v the values increase downwards.
-  up.y_down = p.gravity_axis >= 0 && p.gravity_sign > 0;
+  up->y_down = p.gravity_axis >= 0 && p.gravity_sign > 0;
+  return kTitleH + ph1 + kGap + ph2 + kBottom;
+}
 
-  Figure fig;
-  fig.name = FigureName(p, a, "config");
-  fig.title = p.title + ": " + Heading(p, a, "configuration");
-  Svg svg(width, height);
-  DrawTitle(&svg, width, p, Heading(p, a, "configuration"));
+/// The axes of both panels and their captions.
+void DrawConfigAxes(Svg* svg, const PProblem& p, const ConfigAxes& ax, const Panel& up,
+                    const Panel& plan) {
+  const int h = ax.h, v = ax.v, w = ax.w;
   std::string vlabel = kAxisName[v];
   if (p.gravity_axis >= 0) {
     vlabel += p.gravity_sign > 0 ? " (gravity along +" + std::string(kAxisName[v]) + ")"
                                  : std::string(" (up)");
   }
   const std::string hname = kAxisName[h], wname = kAxisName[w];
-  DrawAxes(&svg, up, hname, vlabel);
-  DrawAxes(&svg, plan, hname, wname);
-  svg.Text(up.px + 8, up.py + 18,
-           p.gravity_axis >= 0 ? "elevation (" + hname + "-" + kAxisName[v] + ")"
-                               : hname + "-" + kAxisName[v] + " plane",
-           13, "start", " font-style=\"italic\"");
-  svg.Text(
+  DrawAxes(svg, up, hname, vlabel);
+  DrawAxes(svg, plan, hname, wname);
+  svg->Text(up.px + 8, up.py + 18,
+            p.gravity_axis >= 0 ? "elevation (" + hname + "-" + kAxisName[v] + ")"
+                                : hname + "-" + kAxisName[v] + " plane",
+            13, "start", " font-style=\"italic\"");
+  svg->Text(
       plan.px + 8, plan.py + 18,
       p.gravity_axis >= 0 ? "plan (" + hname + "-" + wname + ")" : hname + "-" + wname + " plane",
       13, "start", " font-style=\"italic\"");
+}
+
+/// The element chains of frame `f` in `panel` (horizontal axis `h`, vertical axis `yc`), broken
+/// where a node is missing or not finite.
+void DrawChains(Svg* svg, const PFrame& f, const Panel& panel, int h, int yc,
+                const std::string& color, const std::string& attr) {
+  for (const std::vector<int>& chain : Chains(f)) {
+    std::vector<std::pair<double, double>> pts;
+    auto flush = [&]() {
+      if (pts.size() > 1) svg->Polyline(pts, color, 1.8, attr);
+      pts.clear();
+    };
+    for (int id : chain) {
+      auto it = f.node_at.find(id);
+      if (it == f.node_at.end()) {
+        flush();
+        continue;
+      }
+      const PNode& n = f.nodes[it->second];
+      const double x = n.x[static_cast<std::size_t>(h)];
+      const double y = n.x[static_cast<std::size_t>(yc)];
+      if (!std::isfinite(x) || !std::isfinite(y)) {
+        flush();
+        continue;
+      }
+      pts.emplace_back(panel.X(x), panel.Y(y));
+    }
+    flush();
+  }
+}
+
+Figure ConfigFigure(const PProblem& p, const PAnalysis& a, const PlotOptions& o) {
+  const std::vector<std::size_t> picked = PickFrames(a.frames.size(), o.max_frames);
+  const Box box = NodeBox(a, picked);
+  const ConfigAxes ax = ChooseConfigAxes(p, box);
+  const double width = o.width;
+  Panel up, plan;
+  const double height = LayoutConfigPanels(p, box, ax, width, &up, &plan);
+
+  Figure fig;
+  fig.name = FigureName(p, a, "config");
+  fig.title = p.title + ": " + Heading(p, a, "configuration");
+  Svg svg(width, height);
+  DrawTitle(&svg, width, p, Heading(p, a, "configuration"));
+  DrawConfigAxes(&svg, p, ax, up, plan);
 
   std::vector<LegendEntry> legend;
   for (std::size_t k = 0; k < picked.size(); ++k) {
@@ -541,39 +600,15 @@ Figure ConfigFigure(const PProblem& p, const PAnalysis& a, const PlotOptions& o)
     legend.push_back({TimeLabel(a, f.time), color});
     const std::string attr =
         "class=\"config\" data-frame=\"" + std::to_string(picked[k] + 1) + "\"";
-    for (const Panel* panel : {&up, &plan}) {
-      const int yc = panel == &up ? v : w;
-      for (const std::vector<int>& chain : Chains(f)) {
-        std::vector<std::pair<double, double>> pts;
-        auto flush = [&]() {
-          if (pts.size() > 1) svg.Polyline(pts, color, 1.8, attr);
-          pts.clear();
-        };
-        for (int id : chain) {
-          auto it = f.node_at.find(id);
-          if (it == f.node_at.end()) {
-            flush();
-            continue;
-          }
-          const PNode& n = f.nodes[it->second];
-          const double x = n.x[static_cast<std::size_t>(h)];
-          const double y = n.x[static_cast<std::size_t>(yc)];
-          if (!std::isfinite(x) || !std::isfinite(y)) {
-            flush();
-            continue;
-          }
-          pts.emplace_back(panel->X(x), panel->Y(y));
-        }
-        flush();
-      }
-    }
+    DrawChains(&svg, f, up, ax.h, ax.v, color, attr);
+    DrawChains(&svg, f, plan, ax.h, ax.w, color, attr);
   }
   // The nodes of the last frame drawn, as dots (where the lumped masses are).
   const PFrame& last = a.frames[picked.back()];
   for (const Panel* panel : {&up, &plan}) {
-    const int yc = panel == &up ? v : w;
+    const int yc = panel == &up ? ax.v : ax.w;
     for (const PNode& n : last.nodes) {
-      const double x = n.x[static_cast<std::size_t>(h)];
+      const double x = n.x[static_cast<std::size_t>(ax.h)];
       const double y = n.x[static_cast<std::size_t>(yc)];
       if (std::isfinite(x) && std::isfinite(y)) {
         svg.Circle(panel->X(x), panel->Y(y), 2.6, legend.back().color,
