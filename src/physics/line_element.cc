@@ -431,6 +431,307 @@ std::string FormatG(double value) {
   return buffer;
 }
 
+// The element's geometry, from the bottom node to the top node (the higher one).
+struct CatenaryGeometry {
+  double x = 0.0;      // X, the horizontal distance
+  double z = 0.0;      // Z, the height of the top above the bottom
+  double scale = 0.0;  // max(l0, chord): the length scale of the tolerances
+  Eigen::Vector3d e_h = Eigen::Vector3d::Zero();  // the horizontal unit towards the top
+};
+
+// Sets the top node and the distances of `r`. False (status set) when the top is not
+// above the bottom.
+bool CatenaryGeometryOf(const Eigen::Vector3d& x1, const Eigen::Vector3d& x2,
+                        const Eigen::Vector3d& up, double l0, CatenaryResponse* r,
+                        CatenaryGeometry* g) {
+  // Geometry: the top is the higher node; d = x_top − x_bottom.
+  const double height1 = x1.dot(up);
+  const double height2 = x2.dot(up);
+  r->top_node = height2 >= height1 ? 1 : 0;
+  const Eigen::Vector3d& x_top = r->top_node == 1 ? x2 : x1;
+  const Eigen::Vector3d& x_bottom = r->top_node == 1 ? x1 : x2;
+  const Eigen::Vector3d d = x_top - x_bottom;
+  const double z = d.dot(up);
+  const Eigen::Vector3d dh = d - z * up;
+  const double x = dh.norm();
+  r->horizontal_distance = x;
+  r->vertical_distance = z;
+  r->line.length = d.norm();
+  if (r->line.length > 0.0) r->line.direction = (x2 - x1) / r->line.length;
+  g->x = x;
+  g->z = z;
+  g->scale = std::max(l0, r->line.length);
+  if (!(z > 1e-12 * std::max(l0, x))) {
+    r->status = CatenaryStatus::kTopOnBottom;
+    return false;
+  }
+  // e_h, the horizontal unit from the bottom node towards the top node (any horizontal unit
+  // when they are vertically aligned).
+  if (x > 0.0) {
+    g->e_h = dh / x;
+  } else {
+    const Eigen::Vector3d trial =
+        std::abs(up.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    g->e_h = (trial - trial.dot(up) * up).normalized();
+  }
+  return true;
+}
+
+// Solution: H, V at the top, V_A at the bottom, suspended length, and the in-plane stiffness
+// ∂(H, V)/∂(X, Z) (hx, hz = vx, vz); k_out the out-of-plane stiffness H/X.
+struct CatenarySolution {
+  double h = 0.0, v = 0.0, va = 0.0, ls = 0.0;
+  double hx = 0.0, hz = 0.0, vz = 0.0, k_out = 0.0;
+  double length = 0.0;
+  // Gradient of the suspended weight w·L_s with respect to d, for the exact Jacobian.
+  Eigen::Vector3d grad_weight = Eigen::Vector3d::Zero();
+};
+
+// The line hanging with H = 0: slack on the bottom, or vertical and clear of it. False when
+// neither applies (the 2-D catenary is solved instead).
+bool SolveHangingCatenary(const StrainOfTension& eps, double w, double l0,
+                          const CatenaryGeometry& g, const Eigen::Vector3d& up, CatenaryResponse* r,
+                          CatenarySolution* s) {
+  const double x = g.x;
+  const double z = g.z;
+  // The line hanging straight down from the top (H = 0) reaches the seabed when Z is below
+  // Z_max0 = l0 + E1(w l0)/w; it then hangs with V0: (V0 + E1(V0))/w = Z.
+  const double z_max0 = l0 + eps.E1(w * l0) / w;
+  const double vertical_x = 1e-9 * g.scale;
+  if (z < z_max0) {
+    const double v0 = SolveIncreasing(
+        [&](double vv, double* dg) {
+          *dg = (1.0 + eps.Strain(vv)) / w;
+          return (vv + eps.E1(vv)) / w;
+        },
+        0.0, std::min(w * z, w * l0), z, 1e-15 * z);
+    const double slack_length = l0 - v0 / w;
+    if (!(x <= slack_length)) return false;
+    // Slack: H = 0, the top carries the hanging part, the rest lies slack on the bottom.
+    r->regime = CatenaryRegime::kSlack;
+    s->h = 0.0;
+    s->v = v0;
+    s->va = 0.0;
+    s->ls = v0 / w;
+    s->vz = w / (1.0 + eps.Strain(v0));
+    s->grad_weight = s->vz * up;
+    s->length = slack_length + z;
+    return true;
+  }
+  if (!(x <= vertical_x)) return false;
+  // Vertical and clear of the bottom: Z = l0 + (E1(V) − E1(V − w l0))/w.
+  r->regime = CatenaryRegime::kVertical;
+  const double wl = w * l0;
+  s->v = SolveIncreasing(
+      [&](double vv, double* dg) {
+        *dg = (eps.Strain(vv) - eps.Strain(vv - wl)) / w;
+        return l0 + eps.E1Difference(vv - wl, vv, wl) / w;
+      },
+      wl, wl, z, 1e-15 * z);
+  const double v = s->v;
+  const double va = v - wl;
+  s->va = va;
+  s->ls = l0;
+  const double dz = (eps.Strain(v) - eps.Strain(va)) / w;
+  s->vz = dz > 0.0 ? 1.0 / dz : 0.0;
+  // Lateral (pendulum) stiffness: X/H → (ln(V/V_A) + Q0)/w as H → 0.
+  const double flex = va > 0.0 ? (std::log1p(wl / va) + eps.Q0(va, v, wl)) / w : kInf;
+  s->hx = flex > 0.0 && std::isfinite(flex) ? 1.0 / flex : 0.0;
+  s->k_out = s->hx;
+  s->h = s->hx * x;
+  s->length = z;
+  return true;
+}
+
+// The start of the 2-D catenary's Newton iteration: (H, V) from the taut straight chord or
+// the inextensible estimate.
+void CatenaryEstimate(const StrainOfTension& eps, const MaterialLaw& law, double w, double l0,
+                      double x, double z, double chord, double* h_guess, double* v_guess) {
+  const double stretched = l0 * (1.0 + eps.Strain(0.0));
+  if (stretched < chord) {
+    // Taut: the tension of a straight element of the chord, plus half the weight at the top.
+    const double t = law.Tension(chord / l0 - 1.0);
+    *h_guess = t * x / chord;
+    *v_guess = t * z / chord + 0.5 * w * l0;
+    if (!(*h_guess > 0.0)) *h_guess = w * l0;
+  } else {
+    // Inextensible estimate (Peyrot and Goulois): λ from l0² − Z² ≈ X²(1 + λ²/3).
+    const double ratio = (l0 * l0 - z * z) / (x * x) - 1.0;
+    const double lambda = ratio > 0.0 ? std::sqrt(3.0 * ratio) : 0.2;
+    *h_guess = std::max(std::abs(0.5 * w * x / lambda), 1e-12 * w * l0);
+    *v_guess = 0.5 * w * (z / std::tanh(lambda) + l0);
+  }
+  if (!(*v_guess > 0.0)) *v_guess = 0.5 * w * l0;
+}
+
+// The offset error of `o` against the element's (X, Z).
+inline double OffsetError(const Offsets& o, double x, double z) {
+  return std::max(std::abs(o.x - x), std::abs(o.z - z));
+}
+
+// The state of the Newton iteration on (H, V).
+struct CatenaryIterate {
+  double h = 0.0;
+  double v = 0.0;
+  Offsets o;
+  double err = 0.0;
+  int iterations = 0;
+};
+
+// Newton's method on (H, V) from `it`, safeguarded (H, V stay positive; the step is halved
+// until the offset error decreases). True when converged.
+bool CatenaryNewton(const StrainOfTension& eps, double w, double l0, double x, double z, double tol,
+                    int max_iterations, CatenaryIterate* it) {
+  double& h = it->h;
+  double& v = it->v;
+  Offsets& o = it->o;
+  double& err = it->err;
+  while (!(err <= tol) && it->iterations < max_iterations) {
+    ++it->iterations;
+    const double det = o.x_h * o.z_v - o.x_v * o.x_v;
+    if (!(det > 0.0) || !std::isfinite(det)) return false;
+    const double rx = o.x - x;
+    const double rz = o.z - z;
+    const double dh_step = -(o.z_v * rx - o.x_v * rz) / det;
+    const double dv_step = -(o.x_h * rz - o.x_v * rx) / det;
+    double t = 1.0;
+    if (h + dh_step < 0.1 * h) t = std::min(t, 0.9 * h / -dh_step);
+    if (v + dv_step < 0.1 * v) t = std::min(t, 0.9 * v / -dv_step);
+    bool accepted = false;
+    for (int halving = 0; halving < 40 && !accepted; ++halving, t *= 0.5) {
+      const double h_new = h + t * dh_step;
+      const double v_new = v + t * dv_step;
+      const Offsets trial = Evaluate(eps, w, l0, h_new, v_new);
+      const double err_new = OffsetError(trial, x, z);
+      if (err_new < err || err_new <= tol) {
+        h = h_new;
+        v = v_new;
+        o = trial;
+        err = err_new;
+        accepted = true;
+      }
+    }
+    if (!accepted) return false;
+  }
+  return err <= tol && std::isfinite(h) && std::isfinite(v);
+}
+
+// The 2-D elastic catenary: Newton on (H, V) from the estimate or the options' warm start.
+// False (status set) when it does not converge.
+bool SolveElasticCatenary(const StrainOfTension& eps, const MaterialLaw& law, double w, double l0,
+                          const CatenaryGeometry& g, const Eigen::Vector3d& up,
+                          const CatenaryOptions& options, CatenaryResponse* r,
+                          CatenarySolution* s) {
+  const double x = g.x;
+  const double z = g.z;
+  const double tol = options.relative_tolerance * g.scale;
+  double h_guess = 0.0, v_guess = 0.0;
+  CatenaryEstimate(eps, law, w, l0, x, z, r->line.length, &h_guess, &v_guess);
+  CatenaryIterate it;
+  it.o = Evaluate(eps, w, l0, h_guess, v_guess);
+  it.err = OffsetError(it.o, x, z);
+  it.h = h_guess;
+  it.v = v_guess;
+  // The warm start, when given and better than the estimate.
+  bool warm = false;
+  if (options.start_horizontal_tension > 0.0 && options.start_vertical_tension > 0.0 &&
+      std::isfinite(options.start_horizontal_tension) &&
+      std::isfinite(options.start_vertical_tension)) {
+    const Offsets ow =
+        Evaluate(eps, w, l0, options.start_horizontal_tension, options.start_vertical_tension);
+    const double err_w = OffsetError(ow, x, z);
+    if (err_w < it.err) {
+      warm = true;
+      it.o = ow;
+      it.err = err_w;
+      it.h = options.start_horizontal_tension;
+      it.v = options.start_vertical_tension;
+    }
+  }
+  bool converged = CatenaryNewton(eps, w, l0, x, z, tol, options.max_iterations, &it);
+  if (!converged && warm) {
+    // A misleading warm start: start again from the estimate.
+    it.h = h_guess;
+    it.v = v_guess;
+    it.o = Evaluate(eps, w, l0, it.h, it.v);
+    it.err = OffsetError(it.o, x, z);
+    converged = CatenaryNewton(eps, w, l0, x, z, tol, options.max_iterations, &it);
+  }
+  r->iterations = it.iterations;
+  if (!converged) {
+    r->status = CatenaryStatus::kNoConvergence;
+    return false;
+  }
+  const Offsets& o = it.o;
+  const double h = it.h;
+  r->regime = o.va > 0.0 ? CatenaryRegime::kSuspended : CatenaryRegime::kOnBottom;
+  s->h = h;
+  s->v = it.v;
+  s->va = o.va;
+  s->ls = o.ls;
+  const double det = o.x_h * o.z_v - o.x_v * o.x_v;
+  s->hx = o.z_v / det;
+  s->hz = -o.x_v / det;
+  s->vz = o.x_h / det;
+  s->k_out = h / x;
+  if (r->regime == CatenaryRegime::kOnBottom) s->grad_weight = s->hz * g.e_h + s->vz * up;  // ∇V
+  s->length = l0 + o.lb * eps.Strain(h) + eps.R(h, s->va, s->v) / w;
+  return true;
+}
+
+// The response from the solution: end forces, tensions, stiffness and the exact Jacobian.
+// False (status set) when a value is not finite.
+bool CatenaryOutputs(const CatenarySolution& s, double l0, const CatenaryGeometry& g,
+                     const Eigen::Vector3d& up, CatenaryResponse* r) {
+  const double h = s.h, v = s.v, va = s.va, hx = s.hx, hz = s.hz, vz = s.vz, k_out = s.k_out;
+  const double length = s.length;
+  // Outputs (a law giving non-finite values at these tensions is a failure, never a NaN).
+  if (!std::isfinite(h) || !std::isfinite(v) || !std::isfinite(va) || !std::isfinite(hx) ||
+      !std::isfinite(hz) || !std::isfinite(vz) || !std::isfinite(k_out) || !std::isfinite(length) ||
+      !s.grad_weight.allFinite()) {
+    r->status = CatenaryStatus::kNoConvergence;
+    return false;
+  }
+  const Eigen::Vector3d& e_h = g.e_h;
+  r->status = CatenaryStatus::kSolved;
+  r->horizontal_tension = h;
+  r->top_vertical_tension = v;
+  r->bottom_vertical_tension = va;
+  r->top_tension = std::hypot(h, v);
+  const bool slack = r->regime == CatenaryRegime::kSlack;
+  r->bottom_tension = slack ? 0.0 : std::hypot(h, va);
+  r->suspended_length = s.ls;
+  r->bottom_length = l0 - s.ls;
+  const Eigen::Vector3d f_top = -h * e_h - v * up;
+  const Eigen::Vector3d f_bottom = h * e_h + va * up;
+  // k = −∂f_top/∂x_top.
+  const Eigen::Matrix3d p_h = Eigen::Matrix3d::Identity() - up * up.transpose();
+  const Eigen::Matrix3d ee = e_h * e_h.transpose();
+  const Eigen::Matrix3d eu = e_h * up.transpose();
+  Eigen::Matrix3d k =
+      hx * ee + hz * (eu + eu.transpose()) + vz * up * up.transpose() + k_out * (p_h - ee);
+  LineResponse& line = r->line;
+  line.degenerate = false;
+  line.slack = slack;
+  line.length = length;
+  line.strain = length / l0 - 1.0;
+  line.tension = r->top_tension;
+  line.axial_stiffness = 0.0;
+  line.f1 = r->top_node == 0 ? f_top : f_bottom;
+  line.f2 = r->top_node == 0 ? f_bottom : f_top;
+  line.k = k;
+  // Exact Jacobian: blocks (top, top) = k, (top, bottom) = −k, (bottom, top) = −k + up ∇(wL_s)ᵀ,
+  // (bottom, bottom) = k − up ∇(wL_s)ᵀ.
+  const Eigen::Matrix3d c = up * s.grad_weight.transpose();
+  const int t = 3 * r->top_node;
+  const int b = 3 - t;
+  r->element_jacobian.block<3, 3>(t, t) = k;
+  r->element_jacobian.block<3, 3>(t, b) = -k;
+  r->element_jacobian.block<3, 3>(b, t) = -k + c;
+  r->element_jacobian.block<3, 3>(b, b) = k - c;
+  return true;
+}
+
 }  // namespace
 
 bool CatenaryOptions::IsValid(std::string* why) const {
@@ -470,238 +771,14 @@ CatenaryResponse CatenaryElement(const Eigen::Vector3d& x1, const Eigen::Vector3
     r.status = CatenaryStatus::kInvalidInput;
     return r;
   }
-
-  // Geometry: the top is the higher node; d = x_top − x_bottom.
-  const double height1 = x1.dot(up);
-  const double height2 = x2.dot(up);
-  r.top_node = height2 >= height1 ? 1 : 0;
-  const Eigen::Vector3d& x_top = r.top_node == 1 ? x2 : x1;
-  const Eigen::Vector3d& x_bottom = r.top_node == 1 ? x1 : x2;
-  const Eigen::Vector3d d = x_top - x_bottom;
-  const double z = d.dot(up);
-  const Eigen::Vector3d dh = d - z * up;
-  const double x = dh.norm();
-  r.horizontal_distance = x;
-  r.vertical_distance = z;
-  r.line.length = d.norm();
-  if (r.line.length > 0.0) r.line.direction = (x2 - x1) / r.line.length;
-  const double scale = std::max(l0, r.line.length);
-  if (!(z > 1e-12 * std::max(l0, x))) {
-    r.status = CatenaryStatus::kTopOnBottom;
+  CatenaryGeometry g;
+  if (!CatenaryGeometryOf(x1, x2, up, l0, &r, &g)) return r;
+  CatenarySolution s;
+  if (!SolveHangingCatenary(eps, w, l0, g, up, &r, &s) &&
+      !SolveElasticCatenary(eps, law, w, l0, g, up, options, &r, &s)) {
     return r;
   }
-  // e_h, the horizontal unit from the bottom node towards the top node (any horizontal unit
-  // when they are vertically aligned).
-  Eigen::Vector3d e_h;
-  if (x > 0.0) {
-    e_h = dh / x;
-  } else {
-    const Eigen::Vector3d trial =
-        std::abs(up.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    e_h = (trial - trial.dot(up) * up).normalized();
-  }
-  const double tol = options.relative_tolerance * scale;
-
-  // Solution: H, V at the top, V_A at the bottom, suspended length, and the in-plane stiffness
-  // ∂(H, V)/∂(X, Z) (hx, hz = vx, vz); k_out the out-of-plane stiffness H/X.
-  double h = 0.0, v = 0.0, va = 0.0, ls = 0.0;
-  double hx = 0.0, hz = 0.0, vz = 0.0, k_out = 0.0;
-  double length = 0.0;
-  // Gradient of the suspended weight w·L_s with respect to d, for the exact Jacobian.
-  Eigen::Vector3d grad_weight = Eigen::Vector3d::Zero();
-
-  // The line hanging straight down from the top (H = 0) reaches the seabed when Z is below
-  // Z_max0 = l0 + E1(w l0)/w; it then hangs with V0: (V0 + E1(V0))/w = Z.
-  const double z_max0 = l0 + eps.E1(w * l0) / w;
-  const double vertical_x = 1e-9 * scale;
-  bool solved = false;
-  if (z < z_max0) {
-    const double v0 = SolveIncreasing(
-        [&](double vv, double* dg) {
-          *dg = (1.0 + eps.Strain(vv)) / w;
-          return (vv + eps.E1(vv)) / w;
-        },
-        0.0, std::min(w * z, w * l0), z, 1e-15 * z);
-    const double slack_length = l0 - v0 / w;
-    if (x <= slack_length) {
-      // Slack: H = 0, the top carries the hanging part, the rest lies slack on the bottom.
-      r.regime = CatenaryRegime::kSlack;
-      h = 0.0;
-      v = v0;
-      va = 0.0;
-      ls = v0 / w;
-      vz = w / (1.0 + eps.Strain(v0));
-      grad_weight = vz * up;
-      length = slack_length + z;
-      solved = true;
-    }
-  } else if (x <= vertical_x) {
-    // Vertical and clear of the bottom: Z = l0 + (E1(V) − E1(V − w l0))/w.
-    r.regime = CatenaryRegime::kVertical;
-    const double wl = w * l0;
-    v = SolveIncreasing(
-        [&](double vv, double* dg) {
-          *dg = (eps.Strain(vv) - eps.Strain(vv - wl)) / w;
-          return l0 + eps.E1Difference(vv - wl, vv, wl) / w;
-        },
-        wl, wl, z, 1e-15 * z);
-    va = v - wl;
-    ls = l0;
-    const double dz = (eps.Strain(v) - eps.Strain(va)) / w;
-    vz = dz > 0.0 ? 1.0 / dz : 0.0;
-    // Lateral (pendulum) stiffness: X/H → (ln(V/V_A) + Q0)/w as H → 0.
-    const double flex = va > 0.0 ? (std::log1p(wl / va) + eps.Q0(va, v, wl)) / w : kInf;
-    hx = flex > 0.0 && std::isfinite(flex) ? 1.0 / flex : 0.0;
-    k_out = hx;
-    h = hx * x;
-    length = z;
-    solved = true;
-  }
-
-  if (!solved) {
-    // The 2-D elastic catenary: Newton on (H, V), safeguarded (H, V stay positive; the step
-    // is halved until the offset error decreases).
-    const double chord = r.line.length;
-    const double stretched = l0 * (1.0 + eps.Strain(0.0));
-    double h_guess = 0.0, v_guess = 0.0;
-    if (stretched < chord) {
-      // Taut: the tension of a straight element of the chord, plus half the weight at the top.
-      const double t = law.Tension(chord / l0 - 1.0);
-      h_guess = t * x / chord;
-      v_guess = t * z / chord + 0.5 * w * l0;
-      if (!(h_guess > 0.0)) h_guess = w * l0;
-    } else {
-      // Inextensible estimate (Peyrot and Goulois): λ from l0² − Z² ≈ X²(1 + λ²/3).
-      const double ratio = (l0 * l0 - z * z) / (x * x) - 1.0;
-      const double lambda = ratio > 0.0 ? std::sqrt(3.0 * ratio) : 0.2;
-      h_guess = std::max(std::abs(0.5 * w * x / lambda), 1e-12 * w * l0);
-      v_guess = 0.5 * w * (z / std::tanh(lambda) + l0);
-    }
-    if (!(v_guess > 0.0)) v_guess = 0.5 * w * l0;
-    const auto error_of = [&](const Offsets& oo) {
-      return std::max(std::abs(oo.x - x), std::abs(oo.z - z));
-    };
-    Offsets o = Evaluate(eps, w, l0, h_guess, v_guess);
-    double err = error_of(o);
-    h = h_guess;
-    v = v_guess;
-    // The warm start, when given and better than the estimate.
-    bool warm = false;
-    if (options.start_horizontal_tension > 0.0 && options.start_vertical_tension > 0.0 &&
-        std::isfinite(options.start_horizontal_tension) &&
-        std::isfinite(options.start_vertical_tension)) {
-      const Offsets ow =
-          Evaluate(eps, w, l0, options.start_horizontal_tension, options.start_vertical_tension);
-      const double err_w = error_of(ow);
-      if (err_w < err) {
-        warm = true;
-        o = ow;
-        err = err_w;
-        h = options.start_horizontal_tension;
-        v = options.start_vertical_tension;
-      }
-    }
-    int it = 0;
-    // Newton's method from (h, v); true when converged.
-    const auto newton = [&]() {
-      while (!(err <= tol) && it < options.max_iterations) {
-        ++it;
-        const double det = o.x_h * o.z_v - o.x_v * o.x_v;
-        if (!(det > 0.0) || !std::isfinite(det)) return false;
-        const double rx = o.x - x;
-        const double rz = o.z - z;
-        const double dh_step = -(o.z_v * rx - o.x_v * rz) / det;
-        const double dv_step = -(o.x_h * rz - o.x_v * rx) / det;
-        double t = 1.0;
-        if (h + dh_step < 0.1 * h) t = std::min(t, 0.9 * h / -dh_step);
-        if (v + dv_step < 0.1 * v) t = std::min(t, 0.9 * v / -dv_step);
-        bool accepted = false;
-        for (int halving = 0; halving < 40 && !accepted; ++halving, t *= 0.5) {
-          const double h_new = h + t * dh_step;
-          const double v_new = v + t * dv_step;
-          const Offsets trial = Evaluate(eps, w, l0, h_new, v_new);
-          const double err_new = error_of(trial);
-          if (err_new < err || err_new <= tol) {
-            h = h_new;
-            v = v_new;
-            o = trial;
-            err = err_new;
-            accepted = true;
-          }
-        }
-        if (!accepted) return false;
-      }
-      return err <= tol && std::isfinite(h) && std::isfinite(v);
-    };
-    bool converged = newton();
-    if (!converged && warm) {
-      // A misleading warm start: start again from the estimate.
-      h = h_guess;
-      v = v_guess;
-      o = Evaluate(eps, w, l0, h, v);
-      err = error_of(o);
-      converged = newton();
-    }
-    r.iterations = it;
-    if (!converged) {
-      r.status = CatenaryStatus::kNoConvergence;
-      return r;
-    }
-    r.regime = o.va > 0.0 ? CatenaryRegime::kSuspended : CatenaryRegime::kOnBottom;
-    va = o.va;
-    ls = o.ls;
-    const double det = o.x_h * o.z_v - o.x_v * o.x_v;
-    hx = o.z_v / det;
-    hz = -o.x_v / det;
-    vz = o.x_h / det;
-    k_out = h / x;
-    if (r.regime == CatenaryRegime::kOnBottom) grad_weight = hz * e_h + vz * up;  // ∇V
-    length = l0 + o.lb * eps.Strain(h) + eps.R(h, va, v) / w;
-  }
-
-  // Outputs (a law giving non-finite values at these tensions is a failure, never a NaN).
-  if (!std::isfinite(h) || !std::isfinite(v) || !std::isfinite(va) || !std::isfinite(hx) ||
-      !std::isfinite(hz) || !std::isfinite(vz) || !std::isfinite(k_out) || !std::isfinite(length) ||
-      !grad_weight.allFinite()) {
-    r.status = CatenaryStatus::kNoConvergence;
-    return r;
-  }
-  r.status = CatenaryStatus::kSolved;
-  r.horizontal_tension = h;
-  r.top_vertical_tension = v;
-  r.bottom_vertical_tension = va;
-  r.top_tension = std::hypot(h, v);
-  const bool slack = r.regime == CatenaryRegime::kSlack;
-  r.bottom_tension = slack ? 0.0 : std::hypot(h, va);
-  r.suspended_length = ls;
-  r.bottom_length = l0 - ls;
-  const Eigen::Vector3d f_top = -h * e_h - v * up;
-  const Eigen::Vector3d f_bottom = h * e_h + va * up;
-  // k = −∂f_top/∂x_top.
-  const Eigen::Matrix3d p_h = Eigen::Matrix3d::Identity() - up * up.transpose();
-  const Eigen::Matrix3d ee = e_h * e_h.transpose();
-  const Eigen::Matrix3d eu = e_h * up.transpose();
-  Eigen::Matrix3d k =
-      hx * ee + hz * (eu + eu.transpose()) + vz * up * up.transpose() + k_out * (p_h - ee);
-  LineResponse& line = r.line;
-  line.degenerate = false;
-  line.slack = slack;
-  line.length = length;
-  line.strain = length / l0 - 1.0;
-  line.tension = r.top_tension;
-  line.axial_stiffness = 0.0;
-  line.f1 = r.top_node == 0 ? f_top : f_bottom;
-  line.f2 = r.top_node == 0 ? f_bottom : f_top;
-  line.k = k;
-  // Exact Jacobian: blocks (top, top) = k, (top, bottom) = −k, (bottom, top) = −k + up ∇(wL_s)ᵀ,
-  // (bottom, bottom) = k − up ∇(wL_s)ᵀ.
-  const Eigen::Matrix3d c = up * grad_weight.transpose();
-  const int t = 3 * r.top_node;
-  const int b = 3 - t;
-  r.element_jacobian.block<3, 3>(t, t) = k;
-  r.element_jacobian.block<3, 3>(t, b) = -k;
-  r.element_jacobian.block<3, 3>(b, t) = -k + c;
-  r.element_jacobian.block<3, 3>(b, b) = k - c;
+  CatenaryOutputs(s, l0, g, up, &r);
   return r;
 }
 
