@@ -50,6 +50,8 @@ set(SEADYN_CORE_SOURCES
   src/deck/tokenizer.cc
   src/deck/problem_records.cc
   src/deck/sao_records.cc
+  src/deck/sao_option_records.cc
+  src/deck/sao_check_records.cc
   src/deck/ship_loads.cc
   src/deck/reader.cc
   src/deck/memory.cc
