@@ -66,6 +66,9 @@ set(SEADYN_CORE_SOURCES
   src/deck/user_records.cc
   src/model/model.cc
   src/model/builder.cc
+  src/model/builder_nodes.cc
+  src/model/builder_bodies.cc
+  src/model/builder_elements.cc
   src/solve/static_problem.cc
   src/solve/sparse_solver.cc
   src/solve/static_solver.cc
