@@ -88,6 +88,7 @@ set(SEADYN_CORE_SOURCES
   src/run/results.cc
   src/run/report.cc
   src/run/plot.cc
+  src/run/plot_svg.cc
   src/run/progress.cc
 )
 add_library(seadyn_core ${SEADYN_CORE_SOURCES})
