@@ -50,6 +50,8 @@ set(SEADYN_CORE_SOURCES
   src/deck/tokenizer.cc
   src/deck/problem_records.cc
   src/deck/sao_records.cc
+  src/deck/sao_option_records.cc
+  src/deck/sao_check_records.cc
   src/deck/ship_loads.cc
   src/deck/reader.cc
   src/deck/memory.cc
@@ -64,6 +66,9 @@ set(SEADYN_CORE_SOURCES
   src/deck/user_records.cc
   src/model/model.cc
   src/model/builder.cc
+  src/model/builder_nodes.cc
+  src/model/builder_bodies.cc
+  src/model/builder_elements.cc
   src/solve/static_problem.cc
   src/solve/sparse_solver.cc
   src/solve/static_solver.cc
@@ -89,6 +94,7 @@ set(SEADYN_CORE_SOURCES
   src/run/results.cc
   src/run/report.cc
   src/run/plot.cc
+  src/run/plot_svg.cc
   src/run/progress.cc
 )
 add_library(seadyn_core ${SEADYN_CORE_SOURCES})
