@@ -53,6 +53,8 @@ set(SEADYN_CORE_SOURCES
   src/deck/tokenizer.cc
   src/deck/problem_records.cc
   src/deck/sao_records.cc
+  src/deck/sao_option_records.cc
+  src/deck/sao_check_records.cc
   src/deck/ship_loads.cc
   src/deck/reader.cc
   src/deck/memory.cc
@@ -68,6 +70,9 @@ set(SEADYN_CORE_SOURCES
   src/model/environment.cc
   src/model/user_model_builder.cc
   src/model/builder.cc
+  src/model/builder_nodes.cc
+  src/model/builder_bodies.cc
+  src/model/builder_elements.cc
   src/solve/static_problem.cc
   src/solve/sparse_solver.cc
   src/solve/static_solver.cc
@@ -80,6 +85,12 @@ set(SEADYN_CORE_SOURCES
   src/analysis/inventory.cc
   src/analysis/check.cc
   src/analysis/mode.cc
+  src/analysis/analysis.cc
+  src/analysis/static_analysis.cc
+  src/analysis/tsss_analysis.cc
+  src/analysis/dyn_analysis.cc
+  src/analysis/mode_analysis.cc
+  src/analysis/chek_analysis.cc
   src/run/check.cc
   src/run/echo.cc
   src/run/restart_file.cc
@@ -87,6 +98,7 @@ set(SEADYN_CORE_SOURCES
   src/run/results.cc
   src/run/report.cc
   src/run/plot.cc
+  src/run/plot_svg.cc
   src/run/progress.cc
 )
 add_library(seadyn_core ${SEADYN_CORE_SOURCES})
@@ -132,6 +144,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/solve/payout_test.cc
   test/analysis/check_test.cc
   test/analysis/mode_test.cc
+  test/analysis/analysis_test.cc
   test/solve/catenary_validation_test.cc
   test/solve/towed_body_validation_test.cc
   test/solve/numbering_test.cc
@@ -207,9 +220,17 @@ if(NOT SEADYN_CORE_ONLY)
     src/ros/input_gate.cc
     src/ros/attachment.cc
     src/ros/inputs.cc
+    src/ros/msg_conversion.cc
     src/ros/outputs.cc
     src/ros/live_model.cc
     src/ros/params.cc
+    src/ros/sim_clock.cc
+    src/ros/live_inputs.cc
+    src/ros/diagnostics.cc
+    src/ros/state_publisher.cc
+    src/ros/services.cc
+    src/ros/live_session.cc
+    src/ros/service_handlers.cc
     src/ros/node.cc
   )
   add_library(seadyn_ros ${SEADYN_ROS_SOURCES})
@@ -238,7 +259,10 @@ if(NOT SEADYN_CORE_ONLY)
       test/ros/attachment_test.cc
       test/ros/inputs_test.cc
       test/ros/outputs_test.cc
-      test/ros/live_model_test.cc)
+      test/ros/live_model_test.cc
+      test/ros/msg_conversion_test.cc
+      test/ros/sim_clock_test.cc
+      test/ros/services_test.cc)
     target_link_libraries(seadyn_ros_tests seadyn_ros GTest::gtest_main)
     target_compile_definitions(seadyn_ros_tests PRIVATE ${SEADYN_TEST_DEFINES})
     target_compile_options(seadyn_ros_tests PRIVATE ${SEADYN_WARNINGS})

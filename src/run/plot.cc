@@ -10,9 +10,25 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
+#include "plot_svg.h"
+
 namespace seadyn::run {
 
 namespace {
+
+using plot_internal::DrawAxes;
+using plot_internal::DrawLegend;
+using plot_internal::Escape;
+using plot_internal::kBottom;
+using plot_internal::kGap;
+using plot_internal::kLeft;
+using plot_internal::kRight;
+using plot_internal::kTitleH;
+using plot_internal::LegendEntry;
+using plot_internal::Panel;
+using plot_internal::RampColor;
+using plot_internal::SeriesColor;
+using plot_internal::Svg;
 
 using Json = nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -110,202 +126,6 @@ std::vector<PProblem> ReadProblems(const Json& root) {
     problems.push_back(std::move(pp));
   }
   return problems;
-}
-
-// ---- SVG ---------------------------------------------------------------------------------------
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        // Control characters are not allowed in XML 1.0.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t') out += c;
-    }
-  }
-  return out;
-}
-
-/// A pixel coordinate: two decimals are far below what a screen shows.
-std::string Px(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  std::string s = buf;
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  if (s == "-0") s = "0";
-  return s;
-}
-
-class Svg {
- public:
-  Svg(double width, double height) : width_(width), height_(height) {}
-
-  void Line(double x1, double y1, double x2, double y2, const std::string& color, double width,
-            const std::string& extra = "") {
-    body_ += "<line x1=\"" + Px(x1) + "\" y1=\"" + Px(y1) + "\" x2=\"" + Px(x2) + "\" y2=\"" +
-             Px(y2) + "\" stroke=\"" + color + "\" stroke-width=\"" + Px(width) + "\"" + extra +
-             "/>\n";
-  }
-  void Rect(double x, double y, double w, double h, const std::string& stroke,
-            const std::string& fill) {
-    body_ += "<rect x=\"" + Px(x) + "\" y=\"" + Px(y) + "\" width=\"" + Px(w) + "\" height=\"" +
-             Px(h) + "\" stroke=\"" + stroke + "\" fill=\"" + fill + "\"/>\n";
-  }
-  void Polyline(const std::vector<std::pair<double, double>>& points, const std::string& color,
-                double width, const std::string& attributes) {
-    if (points.empty()) return;
-    std::string pts;
-    for (const auto& [x, y] : points) {
-      if (!pts.empty()) pts += ' ';
-      pts += Px(x) + "," + Px(y);
-    }
-    body_ += "<polyline " + attributes + " points=\"" + pts + "\" fill=\"none\" stroke=\"" + color +
-             "\" stroke-width=\"" + Px(width) +
-             "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
-  }
-  void Circle(double x, double y, double r, const std::string& color,
-              const std::string& attributes) {
-    body_ += "<circle " + attributes + " cx=\"" + Px(x) + "\" cy=\"" + Px(y) + "\" r=\"" + Px(r) +
-             "\" fill=\"" + color + "\"/>\n";
-  }
-  /// anchor: start, middle, end.
-  void Text(double x, double y, const std::string& text, double size, const std::string& anchor,
-            const std::string& extra = "") {
-    body_ += "<text x=\"" + Px(x) + "\" y=\"" + Px(y) + "\" font-size=\"" + Px(size) +
-             "\" text-anchor=\"" + anchor + "\"" + extra + ">" + Escape(text) + "</text>\n";
-  }
-  void Raw(const std::string& s) { body_ += s; }
-
-  std::string Finish(const std::string& title) const {
-    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-           "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-           Px(width_) + "\" height=\"" + Px(height_) + "\" viewBox=\"0 0 " + Px(width_) + " " +
-           Px(height_) + "\" font-family=\"DejaVu Sans, Arial, Helvetica, sans-serif\">\n<title>" +
-           Escape(title) + "</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n" +
-           body_ + "</svg>\n";
-  }
-
- private:
-  double width_, height_;
-  std::string body_;
-};
-
-/// A plot area: pixels (top-left corner and size) and the data range it shows.
-struct Panel {
-  double px = 0, py = 0, pw = 1, ph = 1;
-  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
-  bool y_down = false;  ///< y values increase down the page
-  double X(double x) const { return px + (x - x0) / (x1 - x0) * pw; }
-  double Y(double y) const {
-    const double f = (y - y0) / (y1 - y0);
-    return y_down ? py + f * ph : py + ph - f * ph;
-  }
-};
-
-constexpr double kLeft = 90, kRight = 190, kTitleH = 64, kGap = 64, kBottom = 56;
-
-/// Frame, grid, ticks, tick labels and axis labels of `p`. `x_labels`, when set, names the
-/// tick at integer position k (element order).
-void DrawAxes(Svg* svg, const Panel& p, const std::string& xlabel, const std::string& ylabel,
-              const std::vector<std::string>* x_labels = nullptr) {
-  std::vector<double> xt = NiceTicks(p.x0, p.x1, std::max(3, static_cast<int>(p.pw / 90)));
-  if (x_labels != nullptr) {
-    // Element order: ticks at whole positions only, a step of at least 1.
-    const double step = xt.size() > 1 ? std::max(1.0, std::round(xt[1] - xt[0])) : 1.0;
-    xt.clear();
-    for (double t = std::ceil(p.x0); t <= p.x1 + 1e-9; t += step) xt.push_back(t);
-  }
-  const std::vector<double> yt = NiceTicks(p.y0, p.y1, std::max(3, static_cast<int>(p.ph / 60)));
-  const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.0;
-  const double ys = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
-  svg->Raw("<g class=\"axes\">\n");
-  for (double t : xt) {
-    const double x = p.X(t);
-    svg->Line(x, p.py, x, p.py + p.ph, "#e4e4e4", 1);
-    svg->Line(x, p.py + p.ph, x, p.py + p.ph + 5, "#000", 1);
-    std::string label = TickLabel(t, xs);
-    if (x_labels != nullptr) {
-      const long k = std::lround(t);
-      label = (k >= 1 && static_cast<std::size_t>(k) <= x_labels->size())
-                  ? (*x_labels)[static_cast<std::size_t>(k - 1)]
-                  : std::string();
-    }
-    svg->Text(x, p.py + p.ph + 19, label, 12, "middle", " class=\"xtick\"");
-  }
-  for (double t : yt) {
-    const double y = p.Y(t);
-    svg->Line(p.px, y, p.px + p.pw, y, "#e4e4e4", 1);
-    svg->Line(p.px - 5, y, p.px, y, "#000", 1);
-    svg->Text(p.px - 8, y + 4, TickLabel(t, ys), 12, "end", " class=\"ytick\"");
-  }
-  svg->Rect(p.px, p.py, p.pw, p.ph, "#000", "none");
-  svg->Text(p.px + p.pw / 2, p.py + p.ph + 40, xlabel, 14, "middle", " class=\"xlabel\"");
-  const double ly = p.py + p.ph / 2;
-  svg->Text(p.px - 64, ly, ylabel, 14, "middle",
-            " class=\"ylabel\" transform=\"rotate(-90 " + Px(p.px - 64) + " " + Px(ly) + ")\"");
-  svg->Raw("</g>\n");
-}
-
-struct LegendEntry {
-  std::string label;
-  std::string color;
-};
-
-/// Draws the legend right of panel `p`; returns the y coordinate below its last entry.
-double DrawLegend(Svg* svg, const Panel& p, const std::string& heading,
-                  const std::vector<LegendEntry>& entries) {
-  const double x = p.px + p.pw + 16;
-  double y = p.py + 4;
-  svg->Raw("<g class=\"legend\">\n");
-  if (!heading.empty()) {
-    svg->Text(x, y + 12, heading, 13, "start", " font-weight=\"bold\"");
-    y += 20;
-  }
-  for (const LegendEntry& e : entries) {
-    svg->Line(x, y + 8, x + 24, y + 8, e.color, 2.5);
-    svg->Text(x + 30, y + 12, e.label, 12, "start", " class=\"legend-entry\"");
-    y += 18;
-  }
-  svg->Raw("</g>\n");
-  return y;
-}
-
-/// Colours along the output times: a perceptually ordered ramp (viridis, its yellow end
-/// darkened so that it shows on white).
-std::string RampColor(double f) {
-  static constexpr std::array<std::array<double, 3>, 5> kStops = {
-      {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {190, 170, 0}}};
-  f = std::clamp(f, 0.0, 1.0) * (kStops.size() - 1);
-  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(f), kStops.size() - 2);
-  const double t = f - static_cast<double>(i);
-  char buf[16];
-  int c[3];
-  for (int k = 0; k < 3; ++k) {
-    c[k] = static_cast<int>(std::lround(kStops[i][static_cast<std::size_t>(k)] * (1 - t) +
-                                        kStops[i + 1][static_cast<std::size_t>(k)] * t));
-  }
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c[0], c[1], c[2]);
-  return buf;
-}
-
-/// Distinct colours for history series (Tableau 10).
-std::string SeriesColor(std::size_t i) {
-  static constexpr const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
-                                            "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-  return kColors[i % 10];
 }
 
 /// The frames drawn: all when there are at most `max`, else `max` evenly spread ones with the
@@ -439,99 +259,158 @@ std::vector<std::vector<int>> Chains(const PFrame& f) {
   return chains;
 }
 
-Figure ConfigFigure(const PProblem& p, const PAnalysis& a, const PlotOptions& o) {
-  const std::vector<std::size_t> picked = PickFrames(a.frames.size(), o.max_frames);
-  // Extents of every drawn node.
-  std::array<double, 3> lo, hi;
-  lo.fill(std::numeric_limits<double>::infinity());
-  hi.fill(-std::numeric_limits<double>::infinity());
+/// The bounding box of the drawn nodes: per axis its low and high values and its extent
+/// (0 for an axis without finite values).
+struct Box {
+  std::array<double, 3> lo, hi, ext;
+  double E(int k) const { return ext[static_cast<std::size_t>(k)]; }
+  double C(int k) const {
+    return 0.5 * (lo[static_cast<std::size_t>(k)] + hi[static_cast<std::size_t>(k)]);
+  }
+};
+
+Box NodeBox(const PAnalysis& a, const std::vector<std::size_t>& picked) {
+  Box b;
+  b.lo.fill(std::numeric_limits<double>::infinity());
+  b.hi.fill(-std::numeric_limits<double>::infinity());
   for (std::size_t fi : picked) {
     for (const PNode& n : a.frames[fi].nodes) {
       for (std::size_t k = 0; k < 3; ++k) {
         if (!std::isfinite(n.x[k])) continue;
-        lo[k] = std::min(lo[k], n.x[k]);
-        hi[k] = std::max(hi[k], n.x[k]);
+        b.lo[k] = std::min(b.lo[k], n.x[k]);
+        b.hi[k] = std::max(b.hi[k], n.x[k]);
       }
     }
   }
-  std::array<double, 3> ext;
   for (std::size_t k = 0; k < 3; ++k) {
-    if (!(lo[k] <= hi[k])) lo[k] = hi[k] = 0;
-    ext[k] = hi[k] - lo[k];
+    if (!(b.lo[k] <= b.hi[k])) b.lo[k] = b.hi[k] = 0;
+    b.ext[k] = b.hi[k] - b.lo[k];
   }
-  // Panel axes: (h, v) upper, (h, w) lower.
+  return b;
+}
+
+/// The axes of the configuration panels: (h, v) upper, (h, w) lower.
+struct ConfigAxes {
   int h = 0, v = 1, w = 2;
+};
+
+ConfigAxes ChooseConfigAxes(const PProblem& p, const Box& box) {
+  ConfigAxes ax;
   if (p.gravity_axis >= 0) {
-    v = p.gravity_axis;
-    const int a1 = (v + 1) % 3, a2 = (v + 2) % 3;
+    ax.v = p.gravity_axis;
+    const int a1 = (ax.v + 1) % 3, a2 = (ax.v + 2) % 3;
     const int first = std::min(a1, a2), second = std::max(a1, a2);
-    h = ext[static_cast<std::size_t>(second)] > ext[static_cast<std::size_t>(first)] ? second
-                                                                                     : first;
-    w = h == first ? second : first;
+    ax.h = box.E(second) > box.E(first) ? second : first;
+    ax.w = ax.h == first ? second : first;
   } else {
     std::array<int, 3> order = {0, 1, 2};
-    std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
-      return ext[static_cast<std::size_t>(x)] > ext[static_cast<std::size_t>(y)];
-    });
-    h = order[0];
-    v = order[1];
-    w = order[2];
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return box.E(x) > box.E(y); });
+    ax.h = order[0];
+    ax.v = order[1];
+    ax.w = order[2];
   }
-  const auto E = [&](int k) { return ext[static_cast<std::size_t>(k)]; };
-  const auto C = [&](int k) {
-    return 0.5 * (lo[static_cast<std::size_t>(k)] + hi[static_cast<std::size_t>(k)]);
-  };
-  const double width = o.width;
+  return ax;
+}
+
+/// The elevation (`up`) and plan panels, at the same scale in both panels and both
+/// directions. Returns the figure's height.
+double LayoutConfigPanels(const PProblem& p, const Box& box, const ConfigAxes& ax, double width,
+                          Panel* up, Panel* plan) {
+  const int h = ax.h, v = ax.v, w = ax.w;
   const double pw = width - kLeft - kRight;
   constexpr double kMaxPanelH = 440, kMinPanelH = 150;
-  double span = std::max({E(h), E(v), E(w)});
+  double span = std::max({box.E(h), box.E(v), box.E(w)});
   if (span <= 0) span = 1;
   // The scale (pixels per unit), the same in both panels and both directions.
-  double s = pw / (1.08 * std::max(E(h), 1e-9 * span));
-  if (E(v) > 0) s = std::min(s, kMaxPanelH / (1.08 * E(v)));
-  if (E(w) > 0) s = std::min(s, kMaxPanelH / (1.08 * E(w)));
+  double s = pw / (1.08 * std::max(box.E(h), 1e-9 * span));
+  if (box.E(v) > 0) s = std::min(s, kMaxPanelH / (1.08 * box.E(v)));
+  if (box.E(w) > 0) s = std::min(s, kMaxPanelH / (1.08 * box.E(w)));
   if (!(s > 0) || !std::isfinite(s)) s = pw / (1.08 * span);
-  const double ph1 = std::clamp(1.08 * E(v) * s, kMinPanelH, kMaxPanelH);
-  const double ph2 = std::clamp(1.08 * E(w) * s, kMinPanelH, kMaxPanelH);
-  const double height = kTitleH + ph1 + kGap + ph2 + kBottom;
+  const double ph1 = std::clamp(1.08 * box.E(v) * s, kMinPanelH, kMaxPanelH);
+  const double ph2 = std::clamp(1.08 * box.E(w) * s, kMinPanelH, kMaxPanelH);
 
-  Panel up, plan;
-  up.px = plan.px = kLeft;
-  up.pw = plan.pw = pw;
-  up.py = kTitleH;
-  up.ph = ph1;
-  plan.py = kTitleH + ph1 + kGap;
-  plan.ph = ph2;
-  up.x0 = plan.x0 = C(h) - pw / s / 2;
-  up.x1 = plan.x1 = C(h) + pw / s / 2;
-  up.y0 = C(v) - ph1 / s / 2;
-  up.y1 = C(v) + ph1 / s / 2;
-  plan.y0 = C(w) - ph2 / s / 2;
-  plan.y1 = C(w) + ph2 / s / 2;
+  up->px = plan->px = kLeft;
+  up->pw = plan->pw = pw;
+  up->py = kTitleH;
+  up->ph = ph1;
+  plan->py = kTitleH + ph1 + kGap;
+  plan->ph = ph2;
+  up->x0 = plan->x0 = box.C(h) - pw / s / 2;
+  up->x1 = plan->x1 = box.C(h) + pw / s / 2;
+  up->y0 = box.C(v) - ph1 / s / 2;
+  up->y1 = box.C(v) + ph1 / s / 2;
+  plan->y0 = box.C(w) - ph2 / s / 2;
+  plan->y1 = box.C(w) + ph2 / s / 2;
   // Up the page against gravity: with gravity along +v the values increase downwards.
-  up.y_down = p.gravity_axis >= 0 && p.gravity_sign > 0;
+  up->y_down = p.gravity_axis >= 0 && p.gravity_sign > 0;
+  return kTitleH + ph1 + kGap + ph2 + kBottom;
+}
 
-  Figure fig;
-  fig.name = FigureName(p, a, "config");
-  fig.title = p.title + ": " + Heading(p, a, "configuration");
-  Svg svg(width, height);
-  DrawTitle(&svg, width, p, Heading(p, a, "configuration"));
+/// The axes of both panels and their captions.
+void DrawConfigAxes(Svg* svg, const PProblem& p, const ConfigAxes& ax, const Panel& up,
+                    const Panel& plan) {
+  const int h = ax.h, v = ax.v, w = ax.w;
   std::string vlabel = kAxisName[v];
   if (p.gravity_axis >= 0) {
     vlabel += p.gravity_sign > 0 ? " (gravity along +" + std::string(kAxisName[v]) + ")"
                                  : std::string(" (up)");
   }
   const std::string hname = kAxisName[h], wname = kAxisName[w];
-  DrawAxes(&svg, up, hname, vlabel);
-  DrawAxes(&svg, plan, hname, wname);
-  svg.Text(up.px + 8, up.py + 18,
-           p.gravity_axis >= 0 ? "elevation (" + hname + "-" + kAxisName[v] + ")"
-                               : hname + "-" + kAxisName[v] + " plane",
-           13, "start", " font-style=\"italic\"");
-  svg.Text(
+  DrawAxes(svg, up, hname, vlabel);
+  DrawAxes(svg, plan, hname, wname);
+  svg->Text(up.px + 8, up.py + 18,
+            p.gravity_axis >= 0 ? "elevation (" + hname + "-" + kAxisName[v] + ")"
+                                : hname + "-" + kAxisName[v] + " plane",
+            13, "start", " font-style=\"italic\"");
+  svg->Text(
       plan.px + 8, plan.py + 18,
       p.gravity_axis >= 0 ? "plan (" + hname + "-" + wname + ")" : hname + "-" + wname + " plane",
       13, "start", " font-style=\"italic\"");
+}
+
+/// The element chains of frame `f` in `panel` (horizontal axis `h`, vertical axis `yc`), broken
+/// where a node is missing or not finite.
+void DrawChains(Svg* svg, const PFrame& f, const Panel& panel, int h, int yc,
+                const std::string& color, const std::string& attr) {
+  for (const std::vector<int>& chain : Chains(f)) {
+    std::vector<std::pair<double, double>> pts;
+    auto flush = [&]() {
+      if (pts.size() > 1) svg->Polyline(pts, color, 1.8, attr);
+      pts.clear();
+    };
+    for (int id : chain) {
+      auto it = f.node_at.find(id);
+      if (it == f.node_at.end()) {
+        flush();
+        continue;
+      }
+      const PNode& n = f.nodes[it->second];
+      const double x = n.x[static_cast<std::size_t>(h)];
+      const double y = n.x[static_cast<std::size_t>(yc)];
+      if (!std::isfinite(x) || !std::isfinite(y)) {
+        flush();
+        continue;
+      }
+      pts.emplace_back(panel.X(x), panel.Y(y));
+    }
+    flush();
+  }
+}
+
+Figure ConfigFigure(const PProblem& p, const PAnalysis& a, const PlotOptions& o) {
+  const std::vector<std::size_t> picked = PickFrames(a.frames.size(), o.max_frames);
+  const Box box = NodeBox(a, picked);
+  const ConfigAxes ax = ChooseConfigAxes(p, box);
+  const double width = o.width;
+  Panel up, plan;
+  const double height = LayoutConfigPanels(p, box, ax, width, &up, &plan);
+
+  Figure fig;
+  fig.name = FigureName(p, a, "config");
+  fig.title = p.title + ": " + Heading(p, a, "configuration");
+  Svg svg(width, height);
+  DrawTitle(&svg, width, p, Heading(p, a, "configuration"));
+  DrawConfigAxes(&svg, p, ax, up, plan);
 
   std::vector<LegendEntry> legend;
   for (std::size_t k = 0; k < picked.size(); ++k) {
@@ -541,39 +420,15 @@ Figure ConfigFigure(const PProblem& p, const PAnalysis& a, const PlotOptions& o)
     legend.push_back({TimeLabel(a, f.time), color});
     const std::string attr =
         "class=\"config\" data-frame=\"" + std::to_string(picked[k] + 1) + "\"";
-    for (const Panel* panel : {&up, &plan}) {
-      const int yc = panel == &up ? v : w;
-      for (const std::vector<int>& chain : Chains(f)) {
-        std::vector<std::pair<double, double>> pts;
-        auto flush = [&]() {
-          if (pts.size() > 1) svg.Polyline(pts, color, 1.8, attr);
-          pts.clear();
-        };
-        for (int id : chain) {
-          auto it = f.node_at.find(id);
-          if (it == f.node_at.end()) {
-            flush();
-            continue;
-          }
-          const PNode& n = f.nodes[it->second];
-          const double x = n.x[static_cast<std::size_t>(h)];
-          const double y = n.x[static_cast<std::size_t>(yc)];
-          if (!std::isfinite(x) || !std::isfinite(y)) {
-            flush();
-            continue;
-          }
-          pts.emplace_back(panel->X(x), panel->Y(y));
-        }
-        flush();
-      }
-    }
+    DrawChains(&svg, f, up, ax.h, ax.v, color, attr);
+    DrawChains(&svg, f, plan, ax.h, ax.w, color, attr);
   }
   // The nodes of the last frame drawn, as dots (where the lumped masses are).
   const PFrame& last = a.frames[picked.back()];
   for (const Panel* panel : {&up, &plan}) {
-    const int yc = panel == &up ? v : w;
+    const int yc = panel == &up ? ax.v : ax.w;
     for (const PNode& n : last.nodes) {
-      const double x = n.x[static_cast<std::size_t>(h)];
+      const double x = n.x[static_cast<std::size_t>(ax.h)];
       const double y = n.x[static_cast<std::size_t>(yc)];
       if (std::isfinite(x) && std::isfinite(y)) {
         svg.Circle(panel->X(x), panel->Y(y), 2.6, legend.back().color,
@@ -809,52 +664,6 @@ bool PlotOptions::IsValid(std::string* why) const {
     return false;
   }
   return true;
-}
-
-std::vector<double> NiceTicks(double lo, double hi, int target) {
-  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return {lo};
-  target = std::max(target, 2);
-  const double raw = (hi - lo) / target;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  // The step of 1, 2, 5 or 10 × 10^k nearest to the raw one (on a log scale).
-  double step = mag;
-  for (double m : {2.0, 5.0, 10.0}) {
-    if (std::abs(std::log(m * mag / raw)) < std::abs(std::log(step / raw))) step = m * mag;
-  }
-  std::vector<double> ticks;
-  // Enough ticks, at least two (a range that fits less than two steps takes a smaller step).
-  for (int pass = 0; pass < 4; ++pass) {
-    ticks.clear();
-    const double first = std::ceil(lo / step - 1e-9) * step;
-    for (int i = 0;; ++i) {
-      const double t = first + i * step;
-      if (t > hi + 1e-9 * step) break;
-      ticks.push_back(std::abs(t) < step * 1e-9 ? 0.0 : t);
-      if (i > 1000) break;
-    }
-    if (ticks.size() >= 2) break;
-    step /= 2;
-  }
-  return ticks;
-}
-
-std::string TickLabel(double value, double step) {
-  if (std::abs(value) < std::abs(step) * 1e-6) return "0";
-  char buf[48];
-  const double mag = std::max(std::abs(value), std::abs(step));
-  if (mag >= 1e6 || (mag < 1e-4 && mag > 0)) {
-    std::snprintf(buf, sizeof buf, "%.3g", value);
-    return buf;
-  }
-  int decimals = 0;
-  if (step > 0 && step < 1) {
-    decimals = static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
-    // Steps of 2.5 × 10^k need one more (e.g. 0.25).
-    const double scaled = step * std::pow(10.0, decimals);
-    if (std::abs(scaled - std::round(scaled)) > 1e-6) ++decimals;
-  }
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  return buf;
 }
 
 std::optional<std::vector<Figure>> PlotResults(const std::string& results_json,
