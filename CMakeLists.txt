@@ -44,6 +44,8 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # seadyn_core: deck -> model -> physics and solvers -> results. Eigen and the standard library.
 set(SEADYN_CORE_SOURCES
+  src/common/demand.cc
+  src/common/format.cc
   src/common/large_memory.cc
   src/common/text.cc
   src/common/user_expression.cc
@@ -119,6 +121,7 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # Tests of the core (gtest). The same list under catkin and under plain CMake.
 set(SEADYN_CORE_TEST_SOURCES
+  test/common/common_test.cc
   test/deck/tokenizer_test.cc
   test/deck/record_reader_test.cc
   test/deck/problem_records_test.cc

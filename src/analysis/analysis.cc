@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "analysis_parts.h"
+#include "seadyn/common/format.h"
 
 namespace seadyn::analysis {
 
@@ -40,12 +41,6 @@ namespace internal {
 const char* const kLater = " not supported yet (a later issue)";
 
 std::string Line(const deck::RawRecord& raw) { return "line " + std::to_string(raw.pos.line); }
-
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 std::vector<std::string> UnsupportedLoads(const AnalysisInput& in) {
   const deck::Sao& sao = in.sao;

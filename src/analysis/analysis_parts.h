@@ -24,8 +24,6 @@ extern const char* const kLater;
 
 /// "line 12".
 std::string Line(const deck::RawRecord& raw);
-/// "%.6g".
-std::string Num(double v);
 
 /// The messages for the records DEAD, LIVE, TSSS and DYN cannot run yet: the problem's SHIP
 /// records, SURF, WIND, and heading sweeps (STEP words 4-5). Empty when there are none.

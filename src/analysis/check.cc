@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "seadyn/common/format.h"
 #include "seadyn/deck/record_reader.h"
 #include "seadyn/model/environment.h"
 #include "seadyn/physics/line_element.h"
@@ -38,12 +39,6 @@ namespace {
 //   CONF (WAVE HEADING SET n) IGNORED: ...
 //   FREQ IS NOT SUPPORTED YET: ...
 //   TWO BUOYS OF O.D. x IN THE INVENTORY: ...
-
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 int CodeOf(const deck::CheckRequest& r) {
   return std::visit([](auto t) { return static_cast<int>(t); }, r.component);
@@ -240,14 +235,14 @@ std::optional<Skip> InventoryEntry(const RequestContext& rc, const deck::CheckRe
                                    ComponentCheck* c) {
   const Inventory& inventory = rc.inventory;
   const model::InventoryFactors& factors = rc.factors;
-  const std::string of_size = " of size " + Num(req.component_id);
+  const std::string of_size = " of size " + common::FormatG(req.component_id);
   const std::string in_appendix = " in the inventory (appendix D)";
   const std::string invalid = "INVALID COMPONENT TYPE";
   if (const auto* a = std::get_if<deck::AnchorType>(&req.component)) {
     const AnchorInventoryEntry* e = FindAnchor(inventory, *a, req.component_id);
     if (e == nullptr) {
-      return Skip{invalid, "no " + c->component + " anchor of weight " + Num(req.component_id) +
-                               in_appendix};
+      return Skip{invalid, "no " + c->component + " anchor of weight " +
+                               common::FormatG(req.component_id) + in_appendix};
     }
     c->capacity = e->holding_power * factors.force_factor;
     c->stock_number = e->stock_number;
@@ -257,8 +252,8 @@ std::optional<Skip> InventoryEntry(const RequestContext& rc, const deck::CheckRe
   if (std::holds_alternative<deck::BuoyType>(req.component)) {
     const BuoyInventoryEntry* e = FindBuoy(inventory, req.component_id);
     if (e == nullptr) {
-      return Skip{invalid,
-                  "no bar riser chain buoy of O.D. " + Num(req.component_id) + in_appendix};
+      return Skip{invalid, "no bar riser chain buoy of O.D. " + common::FormatG(req.component_id) +
+                               in_appendix};
     }
     c->capacity = e->max_buoyancy * factors.force_factor;
     c->stock_number = e->stock_number;
@@ -281,7 +276,7 @@ std::optional<Skip> InventoryEntry(const RequestContext& rc, const deck::CheckRe
   if (e == nullptr) return Skip{invalid, "no " + c->component + of_size + in_appendix};
   if (e->strength[k] <= 0.0) {
     return Skip{invalid, "the inventory (appendix D) gives no strength for " + c->component +
-                             " of size " + Num(e->size)};
+                             " of size " + common::FormatG(e->size)};
   }
   c->capacity = e->strength[k] * factors.force_factor;
   c->size = e->size * factors.line_diameter_factor;
@@ -341,8 +336,9 @@ std::optional<Skip> Capacity(const RequestContext& rc, const deck::CheckRequest&
   c->from_inventory = true;
   if (std::holds_alternative<deck::BuoyType>(req.component) &&
       CountBuoys(rc.inventory, req.component_id) > 1) {
-    *note = "TWO BUOYS OF O.D. " + Num(req.component_id) + " IN THE INVENTORY: THE FIRST (HEIGHT " +
-            Num(FindBuoy(rc.inventory, req.component_id)->height) + ") IS USED";
+    *note = "TWO BUOYS OF O.D. " + common::FormatG(req.component_id) +
+            " IN THE INVENTORY: THE FIRST (HEIGHT " +
+            common::FormatG(FindBuoy(rc.inventory, req.component_id)->height) + ") IS USED";
   }
   return std::nullopt;
 }
@@ -502,27 +498,27 @@ std::string CheckTable(const CheckResult& result) {
                 "COMPONENT", "CMPID", "LINES", "DEMAND", "CAPACITY", "SAFAC", "RATIO", "VERDICT");
   s += buf;
   for (const ComponentCheck& c : result.checks) {
-    const std::string cmpid = c.component_id != 0.0 ? Num(c.component_id) : "-";
+    const std::string cmpid = c.component_id != 0.0 ? common::FormatG(c.component_id) : "-";
     const std::string lines = c.kind == deck::CheckKind::kLine ? "-" : std::to_string(c.lines);
     if (c.skipped) {
       std::snprintf(buf, sizeof buf, "%-5s %6d  %-22s %10s %5s %12s %12s %6s %8s  %s\n",
                     std::string(KindKeyword(c.kind)).c_str(), c.id, c.component.c_str(),
-                    cmpid.c_str(), lines.c_str(), "-", "-", Num(c.safety_factor).c_str(), "-",
-                    "SKIPPED");
+                    cmpid.c_str(), lines.c_str(), "-", "-",
+                    common::FormatG(c.safety_factor).c_str(), "-", "SKIPPED");
       s += buf;
       s += "      " + c.message + "\n";
       continue;
     }
-    const std::string ratio = c.ratio ? Num(*c.ratio) : "-";
+    const std::string ratio = c.ratio ? common::FormatG(*c.ratio) : "-";
     std::snprintf(buf, sizeof buf, "%-5s %6d  %-22s %10s %5s %12s %12s %6s %8s  %s\n",
                   std::string(KindKeyword(c.kind)).c_str(), c.id, c.component.c_str(),
-                  cmpid.c_str(), lines.c_str(), Num(c.demand).c_str(), Num(c.capacity).c_str(),
-                  Num(c.safety_factor).c_str(), ratio.c_str(),
-                  c.adequate ? "ADEQUATE" : "INADEQUATE");
+                  cmpid.c_str(), lines.c_str(), common::FormatG(c.demand).c_str(),
+                  common::FormatG(c.capacity).c_str(), common::FormatG(c.safety_factor).c_str(),
+                  ratio.c_str(), c.adequate ? "ADEQUATE" : "INADEQUATE");
     s += buf;
     if (!c.message.empty()) s += "      " + c.message + "\n";
     if (c.bottom && !c.bottom_factor_source.empty()) {
-      s += "      BOTTOM FACTOR " + Num(c.bottom_factor) + " FOR CODE " +
+      s += "      BOTTOM FACTOR " + common::FormatG(c.bottom_factor) + " FOR CODE " +
            std::to_string(static_cast<int>(*c.bottom)) + " (" + std::string(BottomName(*c.bottom)) +
            "): " + c.bottom_factor_source + "\n";
     }

@@ -5,6 +5,7 @@
 
 #include "analysis_parts.h"
 #include "seadyn/analysis/analysis.h"
+#include "seadyn/common/format.h"
 
 namespace seadyn::analysis::internal {
 namespace {
@@ -22,8 +23,8 @@ void CheckStrumming(const AnalysisInput& in, std::vector<std::string>* why) {
           Line(definition->stru.front().raw) + ")";
   }
   why->push_back(rec + ": strumming (drag amplification) is" + kLater + ": this LIVE has " +
-                 "CEPS (SOLU word 10) = " + Num(ceps) + (sao.solu ? "" : " (the default)") +
-                 "; give CEPS = 0 to run it without");
+                 "CEPS (SOLU word 10) = " + common::FormatG(ceps) +
+                 (sao.solu ? "" : " (the default)") + "; give CEPS = 0 to run it without");
 }
 
 class StaticAnalysis : public Analysis {

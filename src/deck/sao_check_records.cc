@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "sao_internal.h"
+#include "seadyn/common/format.h"
 #include "seadyn/deck/keywords.h"
 #include "seadyn/deck/record_reader.h"
 #include "seadyn/deck/sao_records.h"
@@ -68,14 +69,15 @@ void FillCheck(RecordReader& r, CheckRequest& c) {
   if (r.Nonzero(5)) {
     c.capacity = r.RealOr(5, "CAPY", 0.0);
     if (*c.capacity < 0.0) {
-      r.Error(5, "CAPY", "expected a capacity > 0, found " + Num(*c.capacity));
+      r.Error(5, "CAPY", "expected a capacity > 0, found " + common::FormatG(*c.capacity, 12));
       c.capacity.reset();
     }
   }
   c.component_id = r.RealOr(6, "CMPID", 0.0);
   c.safety_factor = r.Real(7, "SAFAC", 1.0);
   if (c.safety_factor < 0.0) {
-    r.Error(7, "SAFAC", "expected a safety factor > 0, found " + Num(c.safety_factor));
+    r.Error(7, "SAFAC",
+            "expected a safety factor > 0, found " + common::FormatG(c.safety_factor, 12));
     c.safety_factor = 1.0;
   }
   if (!c.capacity) {
@@ -176,7 +178,8 @@ void SaoParser::AddBottomFactor(RawRecord&& record, const std::string& label) {
           r.RealOr(3, "FACTOR", 0.0);  // reports "expected a number"
           ok = false;
         } else if (!(fw->number >= 0.0) || !std::isfinite(fw->number)) {
-          r.Error(3, "FACTOR", "expected a bottom factor >= 0, found " + Num(fw->number));
+          r.Error(3, "FACTOR",
+                  "expected a bottom factor >= 0, found " + common::FormatG(fw->number, 12));
           ok = false;
         } else {
           f.factor = fw->number;

@@ -15,8 +15,6 @@
 
 namespace seadyn::deck::sao_internal {
 
-/// Numbers in messages: 12 significant digits; integers as written.
-std::string Num(double v);
 std::string Int(int v);
 
 /// The SOLU methods, in SolutionMethod order.

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "sao_internal.h"
+#include "seadyn/common/format.h"
 #include "seadyn/deck/keywords.h"
 #include "seadyn/deck/record_reader.h"
 #include "seadyn/deck/sao_records.h"
@@ -97,7 +98,8 @@ void FillOutp(RecordReader& r, OutpRecord& o) {
   o.print_steps = NonNegative(r, 2, "NIPR");
   o.interval = r.RealOr(3, "DTOUT", 0.0);
   if (o.interval < 0.0) {
-    r.Error(3, "DTOUT", "expected an output interval >= 0, found " + Num(o.interval));
+    r.Error(3, "DTOUT",
+            "expected an output interval >= 0, found " + common::FormatG(o.interval, 12));
     o.interval = 0.0;
   }
   o.debug = r.IntOr(4, "IBG", 0);
@@ -110,7 +112,8 @@ void FillPayo(RecordReader& r, PayoRecord& p) {
   p.rate = r.RealOr(4, "PAYV", 0.0);
   p.mitosis_length = r.RealOr(5, "AMAXL", 0.0);
   if (p.mitosis_length < 0.0) {
-    r.Error(5, "AMAXL", "expected a mitosis length >= 0, found " + Num(p.mitosis_length));
+    r.Error(5, "AMAXL",
+            "expected a mitosis length >= 0, found " + common::FormatG(p.mitosis_length, 12));
     p.mitosis_length = 0.0;
   }
   p.grow = NonNegative(r, 6, "NGROW");
@@ -125,7 +128,7 @@ void FillSave(RecordReader& r, SaveRecord& s) {
   s.every = std::abs(irst);
   s.interval = r.RealOr(3, "DTRSRT", 0.0);
   if (s.interval < 0.0) {
-    r.Error(3, "DTRSRT", "expected a save interval >= 0, found " + Num(s.interval));
+    r.Error(3, "DTRSRT", "expected a save interval >= 0, found " + common::FormatG(s.interval, 12));
     s.interval = 0.0;
   }
   s.suppress_extra_output = r.IntOr(4, "NIXPRN", 0) != 0;
@@ -236,9 +239,9 @@ void FillTime(RecordReader& r, TimeRecord& t) {
   if (!r.Nonzero(3)) {
     r.Error(3, "TMAX", "the final time must be given");
   } else if (t.tmax <= t.t0) {
-    r.Error(
-        3, "TMAX",
-        "the final time " + Num(t.tmax) + " must be greater than the initial time T " + Num(t.t0));
+    r.Error(3, "TMAX",
+            "the final time " + common::FormatG(t.tmax, 12) +
+                " must be greater than the initial time T " + common::FormatG(t.t0, 12));
   }
   const double dtu = r.RealOr(5, "DTU", 0.0);
   if (dtu != 0.0) t.dtu = StepSpec(dtu);
@@ -281,21 +284,27 @@ void FillSpec(RecordReader& r, SpecRecord& s) {
   s.omega_min = r.RealOr(5, "OMGMN", 0.0);
   s.omega_max = r.RealOr(6, "OMGMX", 0.0);
   s.min_amplitude = r.Real(7, "AMPMN", 0.0001);
-  if (s.a < 0.0) r.Error(2, "SPECA", "expected a coefficient >= 0, found " + Num(s.a));
-  if (s.b < 0.0) r.Error(3, "SPECB", "expected a coefficient >= 0, found " + Num(s.b));
+  if (s.a < 0.0)
+    r.Error(2, "SPECA", "expected a coefficient >= 0, found " + common::FormatG(s.a, 12));
+  if (s.b < 0.0)
+    r.Error(3, "SPECB", "expected a coefficient >= 0, found " + common::FormatG(s.b, 12));
   if (s.domega <= 0.0) {
-    r.Error(4, "DOMG", "the frequency increment must be greater than 0, found " + Num(s.domega));
+    r.Error(
+        4, "DOMG",
+        "the frequency increment must be greater than 0, found " + common::FormatG(s.domega, 12));
   }
   if (s.omega_min <= 0.0) {
     r.Error(5, "OMGMN",
-            "the lower frequency bound must be greater than 0, found " + Num(s.omega_min));
+            "the lower frequency bound must be greater than 0, found " +
+                common::FormatG(s.omega_min, 12));
   } else if (s.omega_max <= s.omega_min) {
     r.Error(6, "OMGMX",
-            "the upper frequency bound " + Num(s.omega_max) + " must be greater than OMGMN " +
-                Num(s.omega_min));
+            "the upper frequency bound " + common::FormatG(s.omega_max, 12) +
+                " must be greater than OMGMN " + common::FormatG(s.omega_min, 12));
   }
   if (s.min_amplitude < 0.0) {
-    r.Error(7, "AMPMN", "expected a cut-off amplitude >= 0, found " + Num(s.min_amplitude));
+    r.Error(7, "AMPMN",
+            "expected a cut-off amplitude >= 0, found " + common::FormatG(s.min_amplitude, 12));
     s.min_amplitude = 0.0001;
   }
 }
@@ -353,7 +362,8 @@ void FillRegular(RecordReader& r, RegularRequest& q) {
       Code(r, 2, "LOCAL", "output system flag", {0, 1}, "0 global or 1 ship local", 0, 0) == 1;
   q.omega = r.RealOr(3, "WRFQ", 0.0);
   if (q.omega <= 0.0) {
-    r.Error(3, "WRFQ", "the response frequency must be greater than 0, found " + Num(q.omega));
+    r.Error(3, "WRFQ",
+            "the response frequency must be greater than 0, found " + common::FormatG(q.omega, 12));
   }
   q.amplitude = r.Real(4, "WAMP", 1.0);
   q.position =

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "sao_internal.h"
+#include "seadyn/common/format.h"
 #include "seadyn/deck/keywords.h"
 #include "seadyn/deck/record_reader.h"
 
@@ -31,13 +32,6 @@ namespace sao_internal {
 const std::vector<std::string_view>& MethodKeys() {
   static const std::vector<std::string_view> kKeys = {"MNR", "SLI", "RFB", "VRS", "VRR", "DIM"};
   return kKeys;
-}
-
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
 }
 
 std::string Int(int v) { return std::to_string(v); }

@@ -8,6 +8,8 @@
 #include <utility>
 
 #include "builder_internal.h"
+#include "seadyn/common/demand.h"
+#include "seadyn/common/format.h"
 #include "seadyn/deck/record_reader.h"
 #include "seadyn/model/user_model_builder.h"
 #include "seadyn/physics/user_models.h"
@@ -37,12 +39,6 @@ std::string CompactNumberList(const std::vector<int>& numbers, const char* singu
 namespace builder_internal {
 
 std::string Num(long long v) { return std::to_string(v); }
-
-std::string Real(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.10g", v);
-  return buf;
-}
 
 std::string Plural(long long n, const char* singular, const char* plural) {
   return Num(n) + " " + (n == 1 ? singular : plural);
@@ -432,7 +428,7 @@ std::optional<BuildResult> Builder::Build() {
   if (!CheckUserModelReferences(def_, model_.user_models.get(), diags_)) failed_ = true;
   if (failed_) return std::nullopt;
   for (auto& c : catenaries_) {
-    if (!c) return std::nullopt;  // cannot happen without an error
+    SEADYN_DEMAND(c.has_value());  // a catenary without a layout has reported an error
     model_.catenaries.push_back(std::move(*c));
   }
   BuildResult result{std::move(model_), State{}};

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "builder_internal.h"
+#include "seadyn/common/format.h"
 
 namespace seadyn::model::builder_internal {
 
@@ -184,8 +185,9 @@ void Builder::ShipWaterDepth(const deck::ShipRecord& r, Ship* s) {
     // The depth correction of appendix G (G-5) divides by (h/H)^2 - 1: it needs h > H.
     if (draft > 0.0 && draft >= r.water_depth) {
       Err(r, "SHIP", 23, "WDEPTH",
-          "DEPTH CORRECTION ERROR -- SHIP DRAFT EXCEEDS WATER DEPTH: the draft " + Real(draft) +
-              " is not less than the water depth " + Real(r.water_depth));
+          "DEPTH CORRECTION ERROR -- SHIP DRAFT EXCEEDS WATER DEPTH: the draft " +
+              common::FormatG(draft, 10) + " is not less than the water depth " +
+              common::FormatG(r.water_depth, 10));
     }
   } else {
     s->water_depth = 10.0 * draft;  // note 6 default (0 when the draft is unknown)
@@ -266,7 +268,8 @@ void Builder::BodyLocations() {
         }
         if (body.cylinder()) {
           Err(r, "BLOC", 1, "LBODN",
-              "body " + Num(body.number) + " is cylindrical (BLEN = " + Real(body.length) +
+              "body " + Num(body.number) +
+                  " is cylindrical (BLEN = " + common::FormatG(body.length, 10) +
                   ") and cannot be the mooring buoy at node " + Num(n) + " (section 6.5 note 2)");
         }
         loc.mooring_buoy = true;

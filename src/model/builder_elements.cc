@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "builder_internal.h"
+#include "seadyn/common/format.h"
 #include "seadyn/common/large_memory.h"
 
 namespace seadyn::model::builder_internal {
@@ -99,7 +100,7 @@ bool Builder::ElementFromRecord(const deck::ElemRecord& r, int record_index, Ele
   if (r.kind != ElementKind::kCompression && r.tension < 0.0) {
     Err(r, "ELEM", 9, "SIG",
         "an element that cannot support compression (KOMP = " + Num(static_cast<int>(r.kind)) +
-            ") cannot have the initial tension " + Real(r.tension));
+            ") cannot have the initial tension " + common::FormatG(r.tension, 10));
     ok = false;
   }
   el->id = ElementId{r.number};
@@ -121,7 +122,7 @@ bool Builder::ElementFromRecord(const deck::ElemRecord& r, int record_index, Ele
 void Builder::Elements() {
   const auto& recs = def_.elem;
   common::ReserveLarge(&model_.elements, static_cast<std::size_t>(ne_));  // huge pages
-  model_.elements.resize(static_cast<std::size_t>(ne_));                // id 0 until defined
+  model_.elements.resize(static_cast<std::size_t>(ne_));                  // id 0 until defined
   if (recs.empty()) {
     if (ne_ > 0) {
       ProbErr(2, "NE",
@@ -290,7 +291,7 @@ void Builder::Tensions() {
         Err(r, "TENS", 5, "SIG",
             "element " + Num(e) +
                 " cannot support compression (KOMP = " + Num(static_cast<int>(el.kind)) +
-                ") and cannot have the initial tension " + Real(tension));
+                ") and cannot have the initial tension " + common::FormatG(tension, 10));
         reported = true;
         return;
       }
@@ -382,8 +383,8 @@ void Builder::InitialState() {
       const double strain = m.law.StrainAt(tension, compression);
       if (!std::isfinite(strain) || !(1.0 + strain > 0.0)) {
         Err(rec, "ELEM", 9, "SIG",
-            who() + ": the initial tension " + Real(tension) + " gives the strain " + Real(strain) +
-                ", which leaves no unstretched length (ISIGO = 0)");
+            who() + ": the initial tension " + common::FormatG(tension, 10) + " gives the strain " +
+                common::FormatG(strain, 10) + ", which leaves no unstretched length (ISIGO = 0)");
         continue;
       }
       l0 = l / (1.0 + strain);

@@ -24,8 +24,6 @@ using deck::RawRecord;
 using deck::RecordRef;
 
 std::string Num(long long v);
-/// %.10g
-std::string Real(double v);
 /// "n singular" or "n plural"
 std::string Plural(long long n, const char* singular, const char* plural);
 

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "builder_internal.h"
+#include "seadyn/common/format.h"
 #include "seadyn/common/large_memory.h"
 
 namespace seadyn::model::builder_internal {
@@ -33,7 +34,8 @@ Constraint ConstraintOf(int code) {
 // Nodes: NODE and LINE records in input order (sections 6.11, 6.14)
 
 void Builder::Nodes() {
-  common::ReserveLarge(&model_.nodes, static_cast<std::size_t>(nn_));  // huge pages (common/large_memory.h)
+  common::ReserveLarge(&model_.nodes,
+                       static_cast<std::size_t>(nn_));  // huge pages (common/large_memory.h)
   model_.nodes.resize(static_cast<std::size_t>(nn_));
   for (int i = 0; i < nn_; ++i) model_.nodes[static_cast<std::size_t>(i)].id = NodeId::FromIndex(i);
   defined_.assign(static_cast<std::size_t>(nn_), 0);
@@ -265,7 +267,7 @@ bool Builder::CatenaryParameters(const deck::LineRecord& r, int* limit_index) {
     params_ok = false;
   } else if (laid && r.catenary_weight < 0.0) {
     Err(r, "LINE", 8, "GCATW",
-        "a buoyant line (negative weight " + Real(r.catenary_weight) +
+        "a buoyant line (negative weight " + common::FormatG(r.catenary_weight, 10) +
             ") cannot be laid on the bottom (NCAT = " + Num(static_cast<int>(r.shape)) + ")");
     params_ok = false;
   }
@@ -312,7 +314,7 @@ bool Builder::CatenaryLine(const deck::LineRecord& r, int index, int order_pos, 
   if (rise < 0.0) {
     Err(r, "LINE", 2, "NOLD",
         "NOLD must be the lowest node of a catenary (section 6.11 word 2), but node " + Num(nold) +
-            " is " + Real(-rise) + " above node " + Num(iend));
+            " is " + common::FormatG(-rise, 10) + " above node " + Num(iend));
     return false;
   }
   physics::CatenaryMode mode = physics::CatenaryMode::kFreeSag;
@@ -337,8 +339,8 @@ bool Builder::CatenaryLine(const deck::LineRecord& r, int index, int order_pos, 
     if (std::abs(at - ls.coordinate) > std::max(ls.tolerance, 1e-9 * (1.0 + std::abs(at)))) {
       Warn(r, "LINE", 10, "LIMCAT",
            "the line is laid on the level of NOLD (node " + Num(nold) + " at coordinate " +
-               Real(at) + "), not at the coordinate " + Real(ls.coordinate) + " of limit set " +
-               Num(ls.number));
+               common::FormatG(at, 10) + "), not at the coordinate " +
+               common::FormatG(ls.coordinate, 10) + " of limit set " + Num(ls.number));
     }
   }
   LineCatenary cat(*layout);

@@ -5,17 +5,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "seadyn/common/format.h"
+
 namespace seadyn::physics {
 namespace {
 
 // |(x − x0)/a| beyond this and cosh overflows a double (cosh(710) ≈ 1.1e308).
 constexpr double kMaxArgument = 700.0;
-
-std::string FormatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 std::nullopt_t Fail(const std::string& what, std::string* why) {
   if (why != nullptr) *why = what;
@@ -66,11 +62,11 @@ double Integrate(const F& f, double lo, double hi) {
 std::optional<std::string> CheckWeightAndTension(double w, double horizontal_tension) {
   if (!std::isfinite(horizontal_tension) || !(horizontal_tension > 0.0)) {
     return "catenary horizontal tension GCATH must be positive, found " +
-           FormatNumber(horizontal_tension);
+           common::FormatG(horizontal_tension);
   }
   if (!std::isfinite(w)) {
     return "catenary weight per unit length GCATW must be a finite number, found " +
-           FormatNumber(w);
+           common::FormatG(w);
   }
   if (w == 0.0) {
     return std::string(
@@ -86,7 +82,7 @@ std::optional<std::string> CheckEnds(double h, double v) {
   }
   if (h < 0.0) {
     return "the horizontal distance between the catenary ends must not be negative, found " +
-           FormatNumber(h);
+           common::FormatG(h);
   }
   if (h == 0.0 && v == 0.0) {
     return std::string("the end nodes coincide: a catenary needs two distinct ends");
@@ -111,7 +107,7 @@ std::optional<CatenaryCurve> CatenaryCurve::Create(double h, double v, double w,
   const double a = horizontal_tension / w;
   const double half = h / (2.0 * a);
   if (std::abs(half) > kMaxArgument) {
-    return Fail("the catenary is too slack to compute: the span is " + FormatNumber(h / a) +
+    return Fail("the catenary is too slack to compute: the span is " + common::FormatG(h / a) +
                     " times H/w (GCATH too small for GCATW)",
                 why);
   }
@@ -119,8 +115,8 @@ std::optional<CatenaryCurve> CatenaryCurve::Create(double h, double v, double w,
   // x0 = h/2 − a·asinh(v / (2a·sinh(h/(2a)))). The denominator is positive for either sign of a.
   const double x0 = 0.5 * h - a * std::asinh(v / (2.0 * a * std::sinh(half)));
   if (std::max(std::abs(x0 / a), std::abs((h - x0) / a)) > kMaxArgument) {
-    return Fail("the catenary is too slack to compute: the span is " + FormatNumber(h / a) +
-                    " times H/w and the ends differ in height by " + FormatNumber(v / a) +
+    return Fail("the catenary is too slack to compute: the span is " + common::FormatG(h / a) +
+                    " times H/w and the ends differ in height by " + common::FormatG(v / a) +
                     " times H/w",
                 why);
   }
@@ -242,7 +238,7 @@ std::optional<CatenaryLayout> CatenaryLayout::Create(CatenaryMode mode, double h
   if (auto problem = CheckEnds(h, v)) return Fail(*problem, why);
   if (auto problem = CheckWeightAndTension(w, horizontal_tension)) return Fail(*problem, why);
   if (w < 0.0) {
-    return Fail("a buoyant line (GCATW = " + FormatNumber(w) +
+    return Fail("a buoyant line (GCATW = " + common::FormatG(w) +
                     ") cannot be laid on the bottom (NCAT = 1 or 3)",
                 why);
   }
@@ -250,7 +246,7 @@ std::optional<CatenaryLayout> CatenaryLayout::Create(CatenaryMode mode, double h
     return Fail(
         "the ending node I must be above the beginning node NOLD for a catenary laid on "
         "the bottom (NCAT = 1 or 3), but it rises " +
-            FormatNumber(v),
+            common::FormatG(v),
         why);
   }
   // The bottom is the horizontal through NOLD. A catenary hanging from I with its vertex on the

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "seadyn/common/format.h"
+
 namespace seadyn::physics {
 
 // =============================================================================================
@@ -425,12 +427,6 @@ double SolveIncreasing(const G& g, double lo, double guess, double target, doubl
   return v;
 }
 
-std::string FormatG(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%g", value);
-  return buffer;
-}
-
 // The element's geometry, from the bottom node to the top node (the higher one).
 struct CatenaryGeometry {
   double x = 0.0;      // X, the horizontal distance
@@ -737,7 +733,7 @@ bool CatenaryOutputs(const CatenarySolution& s, double l0, const CatenaryGeometr
 bool CatenaryOptions::IsValid(std::string* why) const {
   if (!(relative_tolerance > 0.0) || !std::isfinite(relative_tolerance)) {
     if (why != nullptr)
-      *why = "relative_tolerance must be positive, found " + FormatG(relative_tolerance);
+      *why = "relative_tolerance must be positive, found " + common::FormatG(relative_tolerance);
     return false;
   }
   if (max_iterations < 1) {

@@ -5,15 +5,10 @@
 #include <limits>
 #include <sstream>
 
+#include "seadyn/common/format.h"
+
 namespace seadyn::physics {
 namespace {
-
-// A number as %g would print it: "-5", "0.01", "10000", "1e+30", "inf".
-std::string FormatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 // MATE word of TT(k) and STR(k), k 1-based: words 9/10, then 13/14, 15/16, ... (words 11 and
 // 12 are the damping parameters).
@@ -37,13 +32,14 @@ bool CheckMaterialDamping(const MaterialDamping& damping, std::string* why, int*
   if (!(damping.ca1 >= 0.0) || !std::isfinite(damping.ca1)) {
     Fail(11, "CA1",
          "the dashpot coefficient must be zero or positive (F T), found " +
-             FormatNumber(damping.ca1),
+             common::FormatG(damping.ca1),
          why, why_word);
     return false;
   }
   if (!(damping.ea1 >= 0.0) || !std::isfinite(damping.ea1)) {
     Fail(12, "EA1",
-         "the Reid-NOAA stiffness must be zero or positive (F), found " + FormatNumber(damping.ea1),
+         "the Reid-NOAA stiffness must be zero or positive (F), found " +
+             common::FormatG(damping.ea1),
          why, why_word);
     return false;
   }
@@ -83,12 +79,12 @@ std::optional<MaterialLaw> MaterialLaw::PowerLaw(double a, double b, MaterialDam
                                                  std::string* why, int* why_word) {
   // `!(x > 0)` also rejects NaN.
   if (!(a > 0.0) || !std::isfinite(a)) {
-    return Fail(9, "TT1", "power-law coefficient a must be positive, found " + FormatNumber(a), why,
-                why_word);
+    return Fail(9, "TT1", "power-law coefficient a must be positive, found " + common::FormatG(a),
+                why, why_word);
   }
   if (!(b > 0.0) || !std::isfinite(b)) {
-    return Fail(10, "STR1", "power-law exponent b must be positive, found " + FormatNumber(b), why,
-                why_word);
+    return Fail(10, "STR1", "power-law exponent b must be positive, found " + common::FormatG(b),
+                why, why_word);
   }
   MaterialLaw law;
   law.kind_ = Kind::kPowerLaw;
@@ -114,13 +110,13 @@ std::optional<MaterialLaw> MaterialLaw::Table(const std::vector<TablePoint>& poi
     if (!std::isfinite(p.tension)) {
       return Fail(TensionWord(k), TensionName(k),
                   "table tension " + std::to_string(k) + " must be a finite number, found " +
-                      FormatNumber(p.tension),
+                      common::FormatG(p.tension),
                   why, why_word);
     }
     if (!std::isfinite(p.strain)) {
       return Fail(StrainWord(k), StrainName(k),
                   "table strain " + std::to_string(k) + " must be a finite number, found " +
-                      FormatNumber(p.strain),
+                      common::FormatG(p.strain),
                   why, why_word);
     }
   }
@@ -132,7 +128,7 @@ std::optional<MaterialLaw> MaterialLaw::Table(const std::vector<TablePoint>& poi
       return Fail(9, "TT1",
                   "a one-point table is the line through the origin and its point, which "
                   "must rise; found tension " +
-                      FormatNumber(p.tension) + " at strain " + FormatNumber(p.strain),
+                      common::FormatG(p.tension) + " at strain " + common::FormatG(p.strain),
                   why, why_word);
     }
   }
@@ -142,15 +138,15 @@ std::optional<MaterialLaw> MaterialLaw::Table(const std::vector<TablePoint>& poi
     if (!(hi.strain > lo.strain)) {
       return Fail(StrainWord(k), StrainName(k),
                   "table strains must increase; point " + std::to_string(k) + " has strain " +
-                      FormatNumber(hi.strain) + ", point " + std::to_string(k - 1) + " has " +
-                      FormatNumber(lo.strain),
+                      common::FormatG(hi.strain) + ", point " + std::to_string(k - 1) + " has " +
+                      common::FormatG(lo.strain),
                   why, why_word);
     }
     if (hi.tension < lo.tension) {
       return Fail(TensionWord(k), TensionName(k),
                   "table tensions must not decrease (note 2: increasing tension order); point " +
-                      std::to_string(k) + " has tension " + FormatNumber(hi.tension) + ", point " +
-                      std::to_string(k - 1) + " has " + FormatNumber(lo.tension),
+                      std::to_string(k) + " has tension " + common::FormatG(hi.tension) +
+                      ", point " + std::to_string(k - 1) + " has " + common::FormatG(lo.tension),
                   why, why_word);
     }
   }
@@ -160,14 +156,14 @@ std::optional<MaterialLaw> MaterialLaw::Table(const std::vector<TablePoint>& poi
     if (points[1].tension == points[0].tension) {
       return Fail(TensionWord(2), TensionName(2),
                   "the first table segment is flat (tensions 1 and 2 are both " +
-                      FormatNumber(points[0].tension) +
+                      common::FormatG(points[0].tension) +
                       "); its slope is continued below the table (note 1) and must be positive",
                   why, why_word);
     }
     if (points[n - 1].tension == points[n - 2].tension) {
       return Fail(TensionWord(n), TensionName(n),
                   "the last table segment is flat (tensions " + std::to_string(n - 1) + " and " +
-                      std::to_string(n) + " are both " + FormatNumber(points[n - 1].tension) +
+                      std::to_string(n) + " are both " + common::FormatG(points[n - 1].tension) +
                       "); its slope is continued above the table (note 1) and must be positive",
                   why, why_word);
     }

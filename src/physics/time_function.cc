@@ -6,18 +6,14 @@
 #include <cmath>
 #include <sstream>
 
+#include "seadyn/common/format.h"
+
 namespace seadyn::physics {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
 std::string Label(const TimeFunction& f) { return "TFUN " + std::to_string(f.number); }
-
-std::string Number(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 }  // namespace
 
@@ -112,7 +108,7 @@ bool CheckTimeFunction(const TimeFunction& function, const UserModels* user, std
     case 2:
       if (!(function.parameters[1] > 0.0)) {
         return fail("the sine's period To (TPARM 2) must be positive, found " +
-                    Number(function.parameters[1]));
+                    common::FormatG(function.parameters[1]));
       }
       return true;
     case 4:

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <utility>
 
+#include "seadyn/common/format.h"
 #include "seadyn/common/user_expression.h"
 
 namespace seadyn::physics {
@@ -75,13 +76,6 @@ bool MayDependOnReynolds(const std::string& text) {
     if (std::find(std::begin(kPure), std::end(kPure), name) == std::end(kPure)) return true;
   }
   return false;
-}
-
-std::string Number(double x) {
-  std::ostringstream s;
-  s.precision(10);
-  s << x;
-  return s.str();
 }
 
 }  // namespace
@@ -213,10 +207,11 @@ bool UserModelEvaluator::Drag(int indrag, int itype, int number, double ren, dou
   const double t = d.ct->Evaluate();
   if (!std::isfinite(n) || !std::isfinite(t)) {
     if (why != nullptr) {
-      *why = "DRAG model " + std::to_string(number) + " gives " +
-             (std::isfinite(n) ? "CT = " + Number(t) : "CN = " + Number(n)) +
-             " at REN = " + Number(ren) + ", RET = " + Number(ret) +
-             ", ITYPE = " + std::to_string(itype);
+      *why =
+          "DRAG model " + std::to_string(number) + " gives " +
+          (std::isfinite(n) ? "CT = " + common::FormatG(t, 10) : "CN = " + common::FormatG(n, 10)) +
+          " at REN = " + common::FormatG(ren, 10) + ", RET = " + common::FormatG(ret, 10) +
+          ", ITYPE = " + std::to_string(itype);
     }
     return false;
   }
@@ -242,8 +237,8 @@ bool UserModelEvaluator::TimeFunction(int number, double t,
   const double v = impl_->times[static_cast<std::size_t>(k)].f->Evaluate();
   if (!std::isfinite(v)) {
     if (why != nullptr) {
-      *why = "TFNU model " + std::to_string(number) + " gives F = " + Number(v) +
-             " at T = " + Number(t);
+      *why = "TFNU model " + std::to_string(number) + " gives F = " + common::FormatG(v, 10) +
+             " at T = " + common::FormatG(t, 10);
     }
     return false;
   }
@@ -276,8 +271,9 @@ bool UserModelEvaluator::Flow(int number, const Eigen::Vector3d& x, double t,
       if (why != nullptr) {
         static constexpr const char* kNames[] = {"VX", "VY", "VZ"};
         *why = "CURU model " + std::to_string(number) + " gives " + kNames[i] + " = " +
-               Number(out[i]) + " at X = " + Number(x[0]) + ", Y = " + Number(x[1]) +
-               ", Z = " + Number(x[2]) + ", T = " + Number(t);
+               common::FormatG(out[i], 10) + " at X = " + common::FormatG(x[0], 10) +
+               ", Y = " + common::FormatG(x[1], 10) + ", Z = " + common::FormatG(x[2], 10) +
+               ", T = " + common::FormatG(t, 10);
       }
       return false;
     }

@@ -3,28 +3,22 @@
 #include <cmath>
 #include <sstream>
 
+#include "seadyn/common/format.h"
+
 namespace seadyn::rosnode {
-namespace {
-
-std::string Num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 bool Units::IsValid(std::string* why) const {
   if (!(std::isfinite(length) && length > 0.0)) {
     if (why)
       *why = "~length_unit must be a finite positive number (metres per deck length unit), got " +
-             Num(length);
+             common::FormatG(length);
     return false;
   }
   if (!(std::isfinite(force) && force > 0.0)) {
     if (why)
       *why = "~force_unit must be a finite positive number (newtons per deck force unit), got " +
-             Num(force);
+             common::FormatG(force);
     return false;
   }
   return true;

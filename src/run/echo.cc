@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "seadyn/common/format.h"
 #include "seadyn/deck/word_names.h"
 
 namespace seadyn::run {
@@ -19,8 +20,6 @@ std::string Fmt(const char* format, double v) {
   std::snprintf(buf, sizeof buf, format, v);
   return buf;
 }
-
-std::string Num(double v) { return Fmt("%.6g", v); }
 
 std::string Pad(std::string s, std::size_t width) {
   if (s.size() < width) s.insert(0, width - s.size(), ' ');
@@ -176,11 +175,12 @@ std::string NodeOrigin(const deck::ProblemDefinition& def, const model::Node& n)
 
 std::string DescribeLaw(const physics::MaterialLaw& law) {
   if (law.kind() == physics::MaterialLaw::Kind::kPowerLaw) {
-    return "T = " + Num(law.a()) + " * strain^" + Num(law.b());
+    return "T = " + common::FormatG(law.a()) + " * strain^" + common::FormatG(law.b());
   }
   std::string out = "table of " + std::to_string(law.point_count()) + " points:";
   for (int k = 0; k < law.point_count(); ++k) {
-    out += " (" + Num(law.point(k).tension) + ", " + Num(law.point(k).strain) + ")";
+    out += " (" + common::FormatG(law.point(k).tension) + ", " +
+           common::FormatG(law.point(k).strain) + ")";
   }
   return out;
 }
@@ -189,7 +189,7 @@ void EchoGravity(const model::Gravity& g, std::string* out) {
   *out += "\n GRAVITY: ";
   if (g.active()) {
     *out += std::string(g.sign > 0 ? "+" : "-") + "XYZ"[g.axis] + " direction, " +
-            Num(g.acceleration) + " (L/T^2)\n";
+            common::FormatG(g.acceleration) + " (L/T^2)\n";
   } else {
     *out += "none (IDIR = 0)\n";
   }
@@ -235,7 +235,7 @@ std::string ElementSlopeAndTransit(const model::Model& m, const model::State& s,
     }
     const double mass =
         (mat.weight + gamma_ref * kPi * mat.diameter * mat.diameter / 4.0) / g.acceleration;
-    if (ea > 0 && mass > 0) transit = Num(len / std::sqrt(ea / mass));
+    if (ea > 0 && mass > 0) transit = common::FormatG(len / std::sqrt(ea / mass));
   }
   return Pad(slope, 13) + Pad(transit, 12);
 }
@@ -253,8 +253,10 @@ void EchoElements(const deck::ProblemDefinition& def, const model::Model& m, con
     const model::Material& mat = m.material_of(e);
     *out += Pad(std::to_string(e.id.number), 9) + Pad(std::to_string(e.nodes[0].number), 7) +
             Pad(std::to_string(e.nodes[1].number), 7) + Pad(std::to_string(mat.number), 6) +
-            Pad(std::to_string(static_cast<int>(e.kind)), 6) + Pad(Num(e.initial_length), 13) +
-            Pad(Num(s.unstretched_lengths[i]), 13) + Pad(Num(s.tensions[i]), 13);
+            Pad(std::to_string(static_cast<int>(e.kind)), 6) +
+            Pad(common::FormatG(e.initial_length), 13) +
+            Pad(common::FormatG(s.unstretched_lengths[i]), 13) +
+            Pad(common::FormatG(s.tensions[i]), 13);
     if (slopes) *out += ElementSlopeAndTransit(m, s, e);
     *out += "  " + std::string(e.source.generated ? "generated after " : "") + "ELEM record " +
             std::to_string(def.elem[e.source.record_index].ordinal) + "\n";
@@ -267,18 +269,20 @@ void EchoMaterialsAndFluids(const model::Model& m, std::string* out) {
         "\n MATERIALS\n      MAT  IDRG         DIAM           G3  MED   CAMC       TENULT  LAW\n";
     for (const model::Material& mat : m.materials) {
       *out += Pad(std::to_string(mat.number), 9) + Pad(std::to_string(mat.drag_code), 6) +
-              Pad(Num(mat.diameter), 13) + Pad(Num(mat.weight), 13) +
+              Pad(common::FormatG(mat.diameter), 13) + Pad(common::FormatG(mat.weight), 13) +
               Pad(std::to_string(mat.fluid_index + 1), 5) +
-              Pad(Num(mat.added_mass_coefficient), 7) + Pad(Num(mat.ultimate_tension), 13) + "  " +
-              DescribeLaw(mat.law) + "\n";
+              Pad(common::FormatG(mat.added_mass_coefficient), 7) +
+              Pad(common::FormatG(mat.ultimate_tension), 13) + "  " + DescribeLaw(mat.law) + "\n";
     }
   }
   if (!m.fluids.empty()) {
     *out += "\n FLUIDS\n    FLUID      SURFACE    VISCOSITY  SPEC.WEIGHT\n";
     for (std::size_t i = 0; i < m.fluids.size(); ++i) {
       const model::Fluid& f = m.fluids[i];
-      *out += Pad(std::to_string(i + 1), 9) + Pad(f.surface_given ? Num(f.surface) : "-", 13) +
-              Pad(Num(f.viscosity), 13) + Pad(Num(f.specific_weight), 13) + "\n";
+      *out += Pad(std::to_string(i + 1), 9) +
+              Pad(f.surface_given ? common::FormatG(f.surface) : "-", 13) +
+              Pad(common::FormatG(f.viscosity), 13) + Pad(common::FormatG(f.specific_weight), 13) +
+              "\n";
     }
   }
 }
@@ -288,9 +292,9 @@ void EchoBodies(const model::Model& m, std::string* out) {
   *out += "\n BODIES\n     BODY  IDRB          ADM          DBU         BLEN   BAMC  MEDMB\n";
   for (const model::Body& b : m.bodies) {
     *out += Pad(std::to_string(b.number), 9) + Pad(std::to_string(b.drag_code), 6) +
-            Pad(Num(b.buoyancy), 13) + Pad(Num(b.diameter), 13) + Pad(Num(b.length), 13) +
-            Pad(Num(b.added_mass_coefficient), 7) + Pad(std::to_string(b.fluid_index + 1), 7) +
-            "\n";
+            Pad(common::FormatG(b.buoyancy), 13) + Pad(common::FormatG(b.diameter), 13) +
+            Pad(common::FormatG(b.length), 13) + Pad(common::FormatG(b.added_mass_coefficient), 7) +
+            Pad(std::to_string(b.fluid_index + 1), 7) + "\n";
   }
   *out += "\n BODY LOCATIONS\n";
   for (const model::BodyLocation& l : m.body_locations) {
@@ -303,13 +307,13 @@ void EchoLimits(const model::Model& m, std::string* out) {
   if (m.limits.empty()) return;
   *out += "\n LIMIT SETS\n    LIMIT       CORDLM        TOLIM       RELFAC  JANCR\n";
   for (const model::LimitSet& l : m.limits) {
-    *out += Pad(std::to_string(l.number), 9) + Pad(Num(l.coordinate), 13) +
-            Pad(Num(l.tolerance), 13) + Pad(Num(l.release_factor), 13) +
+    *out += Pad(std::to_string(l.number), 9) + Pad(common::FormatG(l.coordinate), 13) +
+            Pad(common::FormatG(l.tolerance), 13) + Pad(common::FormatG(l.release_factor), 13) +
             Pad(std::to_string(static_cast<int>(l.kind)), 7) + "\n";
     if (l.elastic()) {  // our extension, LIMI words 6 to 9
-      *out += "         elastic seabed: KBOT " + Num(l.seabed_stiffness) + ", CBOT " +
-              Num(l.seabed_damping) + ", FRIC " + Num(l.friction) + ", VFRIC " +
-              Num(l.friction_velocity) + "\n";
+      *out += "         elastic seabed: KBOT " + common::FormatG(l.seabed_stiffness) + ", CBOT " +
+              common::FormatG(l.seabed_damping) + ", FRIC " + common::FormatG(l.friction) +
+              ", VFRIC " + common::FormatG(l.friction_velocity) + "\n";
     }
   }
   *out += "\n LIMIT LOCATIONS\n";
@@ -330,8 +334,8 @@ void EchoFlowsAndTimeFunctions(const model::Model& m, std::string* out) {
               (f.code == 1  ? " (uniform)"
                : f.code < 0 ? " (user)"
                             : "") +
-              ", velocity " + Num(f.parameters[0]) + " " + Num(f.parameters[1]) + " " +
-              Num(f.parameters[2]) + "\n";
+              ", velocity " + common::FormatG(f.parameters[0]) + " " +
+              common::FormatG(f.parameters[1]) + " " + common::FormatG(f.parameters[2]) + "\n";
     }
   }
   if (!m.time_functions.empty()) {
@@ -343,7 +347,7 @@ void EchoFlowsAndTimeFunctions(const model::Model& m, std::string* out) {
       for (int k = 0; k < 20; ++k) {
         if (f.parameters[k] != 0.0) last = k + 1;
       }
-      for (int k = 0; k < std::max(last, 1); ++k) *out += " " + Num(f.parameters[k]);
+      for (int k = 0; k < std::max(last, 1); ++k) *out += " " + common::FormatG(f.parameters[k]);
       *out += "\n";
     }
   }

@@ -3,20 +3,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "seadyn/common/format.h"
 #include "seadyn/run/echo.h"
 #include "seadyn/run/results.h"
 
 namespace seadyn::run {
 
 namespace {
-
-/// 6 significant digits, or "nan"/"inf" spelled out (the report is for people; the session
-/// has already failed an analysis that produced one).
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v == 0.0 ? 0.0 : v);  // -0 as 0
-  return buf;
-}
 
 std::string Pad(std::string s, std::size_t width) {
   if (s.size() < width) s.insert(0, width - s.size(), ' ');
@@ -37,11 +30,12 @@ std::string Heading(const AnalysisResult& a, std::size_t number) {
     return out;
   }
   out += std::string(solve::ToString(a.status)) + ", " + std::to_string(a.iterations) +
-         " iterations, residual " + Num(a.residual) + "\n";
+         " iterations, residual " + common::FormatGNoNegativeZero(a.residual) + "\n";
   const analysis::TimeDomainDetail* td = a.time_domain();
   if (td != nullptr && !td->integrator.empty()) {
     out += "   integrator " + td->integrator + ": " + std::to_string(td->steps) +
-           " time steps, step from " + Num(td->min_dt) + " to " + Num(td->max_dt) + "\n";
+           " time steps, step from " + common::FormatGNoNegativeZero(td->min_dt) + " to " +
+           common::FormatGNoNegativeZero(td->max_dt) + "\n";
   }
   if (a.model) {
     out += "   model grown by payout: " + std::to_string(a.model->node_count()) + " nodes, " +
@@ -53,19 +47,22 @@ std::string Heading(const AnalysisResult& a, std::size_t number) {
 std::string FrameText(const model::Model& m, const AnalysisResult& a, std::size_t k) {
   const Frame& f = a.frames[k];
   const model::State& s = f.state;
-  std::string out = "\n OUTPUT RECORD " + std::to_string(k + 1) + " OF " +
-                    std::to_string(a.frames.size()) + ": " +
-                    (Static(a.type) ? "LOAD FACTOR " : "TIME ") + Num(s.time);
+  std::string out =
+      "\n OUTPUT RECORD " + std::to_string(k + 1) + " OF " + std::to_string(a.frames.size()) +
+      ": " + (Static(a.type) ? "LOAD FACTOR " : "TIME ") + common::FormatGNoNegativeZero(s.time);
   if (k + 1 == a.frames.size()) out += " (final state)";
   out += "\n\n   NODE POSITIONS AND DISPLACEMENTS (from the start of the subanalysis)\n";
   out +=
       "     NODE            X            Y            Z           DX           DY           DZ\n";
   for (int i = 0; i < m.node_count() && 3 * i + 2 < s.positions.size(); ++i) {
     out += Pad(std::to_string(i + 1), 9);
-    for (int c = 0; c < 3; ++c) out += Pad(Num(s.positions[3 * i + c]), 13);
+    for (int c = 0; c < 3; ++c)
+      out += Pad(common::FormatGNoNegativeZero(s.positions[3 * i + c]), 13);
     for (int c = 0; c < 3; ++c) {
       const bool have = 3 * i + c < a.start.positions.size();
-      out += Pad(Num(have ? s.positions[3 * i + c] - a.start.positions[3 * i + c] : 0.0), 13);
+      out += Pad(common::FormatGNoNegativeZero(
+                     have ? s.positions[3 * i + c] - a.start.positions[3 * i + c] : 0.0),
+                 13);
     }
     out += "\n";
   }
@@ -78,9 +75,11 @@ std::string FrameText(const model::Model& m, const AnalysisResult& a, std::size_
           static_cast<std::size_t>(e) < s.active.size() && s.active[static_cast<std::size_t>(e)];
       out += Pad(std::to_string(el.id.number), 9) + Pad(std::to_string(el.nodes[0].number), 7) +
              Pad(std::to_string(el.nodes[1].number), 7) +
-             Pad(Num(e < s.tensions.size() ? s.tensions[e] : 0.0), 13) +
-             Pad(Num(ElementStrain(m, s, e)), 13) + Pad(Num(ElementLength(m, s, e)), 13) +
-             Pad(Num(s.unstretched_lengths[e]), 13) + (active ? "" : "  inactive") + "\n";
+             Pad(common::FormatGNoNegativeZero(e < s.tensions.size() ? s.tensions[e] : 0.0), 13) +
+             Pad(common::FormatGNoNegativeZero(ElementStrain(m, s, e)), 13) +
+             Pad(common::FormatGNoNegativeZero(ElementLength(m, s, e)), 13) +
+             Pad(common::FormatGNoNegativeZero(s.unstretched_lengths[e]), 13) +
+             (active ? "" : "  inactive") + "\n";
     }
   }
   if (!f.reactions.empty()) {
@@ -88,7 +87,7 @@ std::string FrameText(const model::Model& m, const AnalysisResult& a, std::size_
     out += "     NODE           FX           FY           FZ\n";
     for (const solve::Reaction& r : f.reactions) {
       out += Pad(std::to_string(r.node.number), 9);
-      for (int c = 0; c < 3; ++c) out += Pad(Num(r.force[c]), 13);
+      for (int c = 0; c < 3; ++c) out += Pad(common::FormatGNoNegativeZero(r.force[c]), 13);
       out += "\n";
     }
   }

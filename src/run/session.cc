@@ -10,17 +10,12 @@
 #include <utility>
 #include <variant>
 
+#include "seadyn/common/format.h"
 #include "seadyn/run/restart_file.h"
 
 namespace seadyn::run {
 
 namespace {
-
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 std::string Code2(int code) {
   char buf[16];
@@ -434,7 +429,7 @@ bool Session::Restore(const deck::Problem& p, std::size_t index, ProblemResult* 
   out->restart_from = "restart file " + Code2(rr.tape) + " record " + std::to_string(n) + " (" +
                       tape_origin_[rr.tape] + "), saved by a " + std::string(deck::Keyword(saved)) +
                       " subanalysis at " + (deck::IsTimeDomain(saved) ? "time " : "load factor ") +
-                      Num(rec.state.time);
+                      common::FormatG(rec.state.time);
   out->messages.push_back("restarted from " + out->restart_from);
 
   if (rr.type == deck::RestartType::kNew) {
@@ -630,7 +625,7 @@ AnalysisResult Session::RunSao(std::shared_ptr<const model::Model>* current,
     a.messages.push_back(std::string("internal error in the solver: ") + e.what());
   }
   if (!std::isfinite(a.residual)) {
-    a.messages.push_back("NON-FINITE RESULT: the residual norm is " + Num(a.residual));
+    a.messages.push_back("NON-FINITE RESULT: the residual norm is " + common::FormatG(a.residual));
     a.residual = 0.0;
     a.status = AnalysisStatus::kFailed;
   }
@@ -753,7 +748,7 @@ void Session::Progress(std::size_t problem, const AnalysisResult& a, std::size_t
     return;
   }
   o << solve::ToString(a.status) << ", " << a.iterations << " iterations, residual "
-    << Num(a.residual) << "\n";
+    << common::FormatG(a.residual) << "\n";
   if (a.failed()) {
     for (const std::string& m : a.messages) o << "    " << m << "\n";
   }
@@ -790,24 +785,24 @@ bool FailOnNonFinite(AnalysisResult* a) {
     std::string what;
     Eigen::Index i = 0;
     if (!std::isfinite(s.time)) {
-      what = "the time (load factor) is " + Num(s.time);
+      what = "the time (load factor) is " + common::FormatG(s.time);
     } else if (NonFinite(s.positions, &i)) {
       what = "node " + std::to_string(i / 3 + 1) + " position " + kAxis[i % 3] + " is " +
-             Num(s.positions[i]);
+             common::FormatG(s.positions[i]);
     } else if (NonFinite(s.velocities, &i)) {
       what = "node " + std::to_string(i / 3 + 1) + " velocity " + kAxis[i % 3] + " is " +
-             Num(s.velocities[i]);
+             common::FormatG(s.velocities[i]);
     } else if (NonFinite(s.tensions, &i)) {
-      what = "element " + std::to_string(i + 1) + " tension is " + Num(s.tensions[i]);
+      what = "element " + std::to_string(i + 1) + " tension is " + common::FormatG(s.tensions[i]);
     } else if (NonFinite(s.unstretched_lengths, &i)) {
       what = "element " + std::to_string(i + 1) + " unstretched length is " +
-             Num(s.unstretched_lengths[i]);
+             common::FormatG(s.unstretched_lengths[i]);
     } else {
       for (const solve::Reaction& r : f.reactions) {
         for (int c = 0; c < 3 && what.empty(); ++c) {
           if (!std::isfinite(r.force[c])) {
             what = "the reaction at node " + std::to_string(r.node.number) + " " + kAxis[c] +
-                   " is " + Num(r.force[c]);
+                   " is " + common::FormatG(r.force[c]);
           }
         }
         if (!what.empty()) break;
@@ -815,10 +810,11 @@ bool FailOnNonFinite(AnalysisResult* a) {
     }
     if (what.empty()) continue;
     const bool stat = !deck::IsTimeDomain(a->type);
-    a->messages.push_back("NON-FINITE RESULT: " + what + " in output record " +
-                          std::to_string(k + 1) + " (" + (stat ? "load factor " : "time ") +
-                          (std::isfinite(s.time) ? Num(s.time) : std::string("unknown")) +
-                          "); that record and the later ones are not written");
+    a->messages.push_back(
+        "NON-FINITE RESULT: " + what + " in output record " + std::to_string(k + 1) + " (" +
+        (stat ? "load factor " : "time ") +
+        (std::isfinite(s.time) ? common::FormatG(s.time) : std::string("unknown")) +
+        "); that record and the later ones are not written");
     a->frames.resize(k);
     a->status = AnalysisStatus::kFailed;
     return true;

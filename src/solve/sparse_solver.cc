@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "seadyn/common/format.h"
 #include "seadyn/common/large_memory.h"
 
 namespace seadyn::solve {
@@ -12,12 +13,6 @@ namespace {
 
 /// Relative pivot size below which a pivot counts as zero (singular).
 constexpr double kPivotTolerance = 1e-11;
-
-std::string Real(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -30,7 +25,7 @@ std::string DecompositionFailedMessage(int component) {
 
 std::string NegativeDiagonalMessage(int component, double pivot) {
   return "ROW " + std::to_string(std::max(component, 0) + 1) +
-         " OF STIFFNESS MATRIX HAS NEGATIVE DIAGONAL TERM = " + Real(pivot);
+         " OF STIFFNESS MATRIX HAS NEGATIVE DIAGONAL TERM = " + common::FormatG(pivot);
 }
 
 namespace {
