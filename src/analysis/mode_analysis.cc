@@ -31,6 +31,8 @@ class ModeAnalysis : public Analysis {
     ModeDetail detail;
     detail.report = FormatModeReport(in.model, r);
     detail.print_count = r.print_count;
+    detail.free_count = r.free_count;
+    detail.dense = r.dense;
     if (r.write_file && in.context.mode_file) {
       const std::string path = in.context.mode_file();
       if (!path.empty()) {

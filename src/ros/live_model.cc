@@ -121,10 +121,9 @@ std::optional<LiveModel> LiveModel::Create(const LiveOptions& options, StartupRe
                      std::to_string(sao.pos.line) + ")");
       continue;
     }
-    solve::StaticContext context;
+    analysis::AnalysisContext context;
     context.diags = &diags;
-    context.user_models = m.user_models.get();
-    solve::StaticResult r = solve::SolveStatic(m, sao, context, state);
+    analysis::AnalysisOutput r = analysis::MakeAnalysis(sao.type)->Run({m, sao, state, context});
     std::string line = std::string(SaoName(sao.type)) + " (line " + std::to_string(sao.pos.line) +
                        "): " + std::string(solve::ToString(r.summary.status)) + ", " +
                        std::to_string(r.summary.iterations) + " iterations";
@@ -234,8 +233,8 @@ void LiveModel::Reset() {
   if (!StartStepper(&msgs)) state_ = startup_state_;
 }
 
-solve::StaticResult SolveStaticRequest(const model::Model& m, model::State start,
-                                       const StaticRequest& request) {
+analysis::AnalysisOutput SolveStaticRequest(const model::Model& m, model::State start,
+                                            const StaticRequest& request) {
   deck::Sao sao;
   sao.type = request.type;
   sao.method = request.method.value_or(deck::SolutionMethod::kMnr);
@@ -265,9 +264,8 @@ solve::StaticResult SolveStaticRequest(const model::Model& m, model::State start
   if (!fix.components.empty()) sao.fixity.push_back(std::move(fix));
   start.velocities.setZero();
   start.time = 0.0;
-  solve::StaticContext context;
-  context.user_models = m.user_models.get();
-  return solve::SolveStatic(m, sao, context, std::move(start));
+  const analysis::AnalysisContext context;
+  return analysis::MakeAnalysis(sao.type)->Run({m, sao, start, context});
 }
 
 model::State LiveModel::StaticStart(const StaticRequest& request) const {
@@ -321,8 +319,8 @@ std::vector<int> LiveModel::held_nodes() const {
   return nodes;
 }
 
-analysis::ModeResult SolveModesRequest(const model::Model& m, const model::State& state, int modes,
-                                       const std::vector<int>& held_nodes) {
+analysis::AnalysisOutput SolveModesRequest(const model::Model& m, const model::State& state,
+                                           int modes, const std::vector<int>& held_nodes) {
   deck::Sao sao;
   sao.type = deck::SaoType::kMode;
   if (!held_nodes.empty()) {
@@ -334,11 +332,17 @@ analysis::ModeResult SolveModesRequest(const model::Model& m, const model::State
     }
     if (!fix.components.empty()) sao.fixity.push_back(std::move(fix));
   }
-  analysis::ModeContext context;
+  analysis::AnalysisContext context;
   context.label = "run_mode";
-  context.user_models = m.user_models.get();
   context.mode_count = modes > 0 ? modes : 10;
-  return analysis::SolveModes(m, sao, context, state);
+  return analysis::MakeAnalysis(sao.type)->Run({m, sao, state, context});
+}
+
+analysis::AnalysisOutput RunCheckRequest(const model::Model& m, const model::State& state,
+                                         const deck::Sao& sao) {
+  analysis::AnalysisContext context;
+  context.label = "run_check";
+  return analysis::MakeAnalysis(deck::SaoType::kChek)->Run({m, sao, state, context});
 }
 
 bool ParseCheckRequests(const std::vector<std::string>& requests, deck::Sao* sao,
@@ -391,8 +395,8 @@ bool ParseCheckRequests(const std::vector<std::string>& requests, deck::Sao* sao
   return true;
 }
 
-solve::StaticResult LiveModel::RunStatic(const StaticRequest& request, bool adopt) {
-  solve::StaticResult r = SolveStaticRequest(model(), StaticStart(request), request);
+analysis::AnalysisOutput LiveModel::RunStatic(const StaticRequest& request, bool adopt) {
+  analysis::AnalysisOutput r = SolveStaticRequest(model(), StaticStart(request), request);
   if (adopt && !r.summary.failed()) {
     std::string why;
     if (!Adopt(r.state, &why)) r.summary.messages.push_back(why);

@@ -30,7 +30,7 @@ bool ServiceHandlers::OnRunStatic(seadyn::RunStatic::Request& req,
     snapshot = session_.Snapshot(session_.live().StaticStart(r));
   }
   if (!AddRunStaticLoads(req, snapshot.frames, &r, &res)) return true;
-  const solve::StaticResult result = SolveRunStatic(snapshot, r, &res);
+  const analysis::AnalysisOutput result = SolveRunStatic(snapshot, r, &res);
   if (req.adopt && res.success) {
     std::lock_guard<std::mutex> lock(mutex_);
     session_.AdoptStatic(result.state, snapshot.generation, &res.message);

@@ -165,11 +165,11 @@ bool AddRunStaticLoads(const seadyn::RunStatic::Request& req, const FrameMap& fr
   return true;
 }
 
-solve::StaticResult SolveRunStatic(const ModelSnapshot& snapshot, const StaticRequest& request,
-                                   seadyn::RunStatic::Response* res) {
+analysis::AnalysisOutput SolveRunStatic(const ModelSnapshot& snapshot, const StaticRequest& request,
+                                        seadyn::RunStatic::Response* res) {
   const model::Model& m = *snapshot.model;
   const FrameMap& f = snapshot.frames;
-  solve::StaticResult result = SolveStaticRequest(m, snapshot.state, request);
+  analysis::AnalysisOutput result = SolveStaticRequest(m, snapshot.state, request);
   res->success = !result.summary.failed();
   res->status = std::string(solve::ToString(result.summary.status));
   for (const std::string& s : result.summary.messages) AppendMessage(&res->message, s);
@@ -211,7 +211,7 @@ bool SolveRunMode(const ModelSnapshot& snapshot, const std::vector<int>& held_no
     sr.type = deck::SaoType::kLive;
     sr.from_live_state = true;
     sr.held_nodes = held_nodes;
-    solve::StaticResult r = SolveStaticRequest(m, state, sr);
+    analysis::AnalysisOutput r = SolveStaticRequest(m, state, sr);
     if (r.summary.failed()) {
       res->message = "the fresh equilibrium failed: " + Join(r.summary.messages);
       return false;
@@ -220,17 +220,18 @@ bool SolveRunMode(const ModelSnapshot& snapshot, const std::vector<int>& held_no
                     " iterations)");
     state = std::move(r.state);
   }
-  const analysis::ModeResult r = SolveModesRequest(m, state, req.modes, held_nodes);
+  const analysis::AnalysisOutput r = SolveModesRequest(m, state, req.modes, held_nodes);
   for (const std::string& s : r.summary.messages) notes.push_back(s);
   res->message = Join(notes);
-  if (r.summary.failed()) return false;
+  const analysis::ModeDetail* modes = std::get_if<analysis::ModeDetail>(&r.detail);
+  if (r.summary.failed() || modes == nullptr) return false;
   std::vector<ModeShapeToDraw> draw;
-  FillModes(r.modes, m.node_count(), f, res, &draw);
+  FillModes(modes->modes, m.node_count(), f, res, &draw);
   res->node_count = m.node_count();
-  res->free_components = r.free_count;
-  res->dense = r.dense;
+  res->free_components = modes->free_count;
+  res->dense = modes->dense;
   res->positions = WorldPositions(m, state, f);
-  res->report = analysis::FormatModeReport(m, r);
+  res->report = modes->report;
   res->success = true;
   // The shapes for rviz: amplitude in deck units.
   double amplitude = f.LengthToDeck(req.amplitude);
@@ -253,13 +254,11 @@ bool ParseRunCheck(const seadyn::RunCheck::Request& req, deck::Sao* sao,
 bool SolveRunCheck(const ModelSnapshot& snapshot, const deck::Sao& sao,
                    seadyn::RunCheck::Response* res) {
   const FrameMap& f = snapshot.frames;
-  analysis::CheckContext context;
-  context.label = "run_check";
-  const analysis::CheckResult r =
-      analysis::RunChecks(*snapshot.model, sao, context, snapshot.state);
+  const analysis::AnalysisOutput r = RunCheckRequest(*snapshot.model, snapshot.state, sao);
   res->message = Join(r.summary.messages);
-  if (r.summary.failed()) return false;
-  for (const analysis::ComponentCheck& c : r.checks) {
+  const analysis::CheckDetail* checks = std::get_if<analysis::CheckDetail>(&r.detail);
+  if (r.summary.failed() || checks == nullptr) return false;
+  for (const analysis::ComponentCheck& c : checks->checks) {
     res->kinds.emplace_back(analysis::KindKeyword(c.kind));
     res->ids.push_back(c.id);
     res->components.push_back(c.component);
@@ -272,7 +271,7 @@ bool SolveRunCheck(const ModelSnapshot& snapshot, const deck::Sao& sao,
     res->skipped.push_back(c.skipped);
     res->notes.push_back(c.message);
   }
-  res->report = analysis::CheckTable(r);
+  res->report = checks->table;
   res->success = true;
   return true;
 }

@@ -100,7 +100,7 @@ TEST(RosLiveModel, RunStaticAgreesWithSolveStatic) {
   req.type = deck::SaoType::kDead;
   req.rerr = 1e-9;
   req.derr = 1e-9;
-  const solve::StaticResult a = live->RunStatic(req, false);
+  const analysis::AnalysisOutput a = live->RunStatic(req, false);
   ASSERT_FALSE(a.summary.failed()) << (a.summary.messages.empty() ? "" : a.summary.messages[0]);
   for (int e = 0; e < live->model().element_count(); ++e) {
     EXPECT_NEAR(a.state.tensions[e], dead.state.tensions[e], 1e-3 * dead.state.tensions[e]) << e;
@@ -142,15 +142,22 @@ TEST(RosLiveModel, ModesOfTheLiveStateEqualSolveModes) {
   const analysis::ModeResult core =
       analysis::SolveModes(live->model(), mode_sao, context, live->state());
   ASSERT_FALSE(core.summary.failed());
-  const analysis::ModeResult ours = SolveModesRequest(live->model(), live->state(), 4, {});
-  ASSERT_FALSE(ours.summary.failed());
+  const analysis::AnalysisOutput ours_run = SolveModesRequest(live->model(), live->state(), 4, {});
+  ASSERT_FALSE(ours_run.summary.failed());
+  const auto& ours = std::get<analysis::ModeDetail>(ours_run.detail);
   ASSERT_EQ(ours.modes.size(), 4u);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(ours.modes[k].omega, core.modes[k].omega) << k;
   EXPECT_EQ(ours.free_count, 30);
+  EXPECT_EQ(ours.report, analysis::FormatModeReport(live->model(), core));
   // 0 modes: 10. Holding node 11 too (an attachment): fewer free components, stiffer modes.
-  EXPECT_EQ(SolveModesRequest(live->model(), live->state(), 0, {}).modes.size(), 10u);
-  const analysis::ModeResult held = SolveModesRequest(live->model(), live->state(), 4, {1, 11});
-  ASSERT_FALSE(held.summary.failed());
+  EXPECT_EQ(
+      std::get<analysis::ModeDetail>(SolveModesRequest(live->model(), live->state(), 0, {}).detail)
+          .modes.size(),
+      10u);
+  const analysis::AnalysisOutput held_run =
+      SolveModesRequest(live->model(), live->state(), 4, {1, 11});
+  ASSERT_FALSE(held_run.summary.failed());
+  const auto& held = std::get<analysis::ModeDetail>(held_run.detail);
   EXPECT_EQ(held.free_count, 27);
   EXPECT_GT(held.modes[0].omega, ours.modes[0].omega);
   EXPECT_EQ(live->held_nodes(), std::vector<int>{});

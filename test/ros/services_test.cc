@@ -90,7 +90,7 @@ TEST(RosServices, RunStaticSolvesOnASnapshot) {
   snapshot.model = live->model();
   snapshot.state = live->StaticStart(r);
   seadyn::RunStatic::Response res;
-  const solve::StaticResult result = SolveRunStatic(snapshot, r, &res);
+  const analysis::AnalysisOutput result = SolveRunStatic(snapshot, r, &res);
   EXPECT_TRUE(res.success) << res.message;
   EXPECT_EQ(res.status, std::string(solve::ToString(result.summary.status)));
   ASSERT_EQ(res.node_ids.size(), 11u);

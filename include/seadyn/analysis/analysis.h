@@ -70,6 +70,8 @@ struct TimeDomainDetail {
 /// MODE: the modes (MSOL order), how many shapes the report prints, the report text
 /// (FormatModeReport) and the mode-shape file written, if any (empty: none).
 struct ModeDetail {
+  int free_count = 0;  ///< n, the free components of the eigenproblem
+  bool dense = true;   ///< the dense eigen solver ran (else the sparse one)
   std::vector<Mode> modes;
   int print_count = 0;
   std::string report;

@@ -29,8 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "seadyn/analysis/check.h"
-#include "seadyn/analysis/mode.h"
+#include "seadyn/analysis/analysis.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
@@ -89,16 +88,17 @@ struct StaticRequest {
   std::vector<int> held_nodes;
 };
 
-/// Runs the static analysis `request` on `model` from `start` (no live model needed: the node
-/// calls it on copies, outside its lock). Never throws; failure is in the Summary.
-solve::StaticResult SolveStaticRequest(const model::Model& model, model::State start,
-                                       const StaticRequest& request);
+/// Runs the static analysis `request` on `model` from `start` through the DEAD or LIVE Analysis
+/// (analysis/analysis.h; no live model needed: the node calls it on copies, outside its lock).
+/// Never throws; failure is in the summary.
+analysis::AnalysisOutput SolveStaticRequest(const model::Model& model, model::State start,
+                                            const StaticRequest& request);
 
-/// MODE on demand: the lowest `modes` natural modes (0: 10) of `model` about `state`, with the
-/// three components of each node of `held_nodes` (deck numbers) fixed. Never throws; failure
-/// in the Summary.
-analysis::ModeResult SolveModesRequest(const model::Model& model, const model::State& state,
-                                       int modes, const std::vector<int>& held_nodes);
+/// MODE on demand through the MODE Analysis: the lowest `modes` natural modes (0: 10) of `model`
+/// about `state`, with the three components of each node of `held_nodes` (deck numbers) fixed;
+/// the modes in the ModeDetail. Never throws; failure in the summary.
+analysis::AnalysisOutput SolveModesRequest(const model::Model& model, const model::State& state,
+                                           int modes, const std::vector<int>& held_nodes);
 
 /// Parses CHEK requests given as deck text, one record per string ("ANCH,1,1,1,,3000,1.5",
 /// "LINE,1,0,,,0.75", "CONF,1"; a trailing DONE is optional) with the deck's SAO parser into a
@@ -108,6 +108,11 @@ analysis::ModeResult SolveModesRequest(const model::Model& model, const model::S
 /// an error. No request at all is an error too.
 bool ParseCheckRequests(const std::vector<std::string>& requests, deck::Sao* sao,
                         std::vector<std::string>* errors);
+
+/// CHEK on demand through the CHEK Analysis: the requests of `sao` (ParseCheckRequests, or the
+/// deck's CHEK) on `model` in `state`; the checks in the CheckDetail. Never throws.
+analysis::AnalysisOutput RunCheckRequest(const model::Model& model, const model::State& state,
+                                         const deck::Sao& sao);
 
 class LiveModel {
  public:
@@ -142,7 +147,7 @@ class LiveModel {
 
   /// Runs a DEAD or LIVE from the deck's initial state or the live state. `adopt`: on success
   /// the result becomes the live state (velocities zero; the stepper restarts from it).
-  solve::StaticResult RunStatic(const StaticRequest& request, bool adopt);
+  analysis::AnalysisOutput RunStatic(const StaticRequest& request, bool adopt);
   /// The start state RunStatic would use: the deck's initial state, or the live state when
   /// `from_live_state` (or when payout changed the model). A copy, for solving outside a lock.
   model::State StaticStart(const StaticRequest& request) const;

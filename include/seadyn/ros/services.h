@@ -68,8 +68,8 @@ bool AddRunStaticLoads(const seadyn::RunStatic::Request& req, const FrameMap& fr
                        StaticRequest* request, seadyn::RunStatic::Response* res);
 /// Solves `request` on the snapshot (its state the start) and fills `res` (status, messages,
 /// every node's position and element's tension). Returns the result (its state to adopt).
-solve::StaticResult SolveRunStatic(const ModelSnapshot& snapshot, const StaticRequest& request,
-                                   seadyn::RunStatic::Response* res);
+analysis::AnalysisOutput SolveRunStatic(const ModelSnapshot& snapshot, const StaticRequest& request,
+                                        seadyn::RunStatic::Response* res);
 
 /// run_mode: false with `res` filled for a negative mode count or a bad amplitude.
 bool CheckRunMode(const seadyn::RunMode::Request& req, seadyn::RunMode::Response* res);
