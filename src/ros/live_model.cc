@@ -4,37 +4,13 @@
 #include <cctype>
 #include <cmath>
 
+#include "seadyn/common/text.h"
 #include "seadyn/deck/tokenizer.h"
 #include "seadyn/run/check.h"
 #include "seadyn/solve/static_solver.h"
 
 namespace seadyn::rosnode {
 namespace {
-
-std::string Upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
-const char* SaoName(deck::SaoType t) {
-  switch (t) {
-    case deck::SaoType::kDead:
-      return "DEAD";
-    case deck::SaoType::kLive:
-      return "LIVE";
-    case deck::SaoType::kTsss:
-      return "TSSS";
-    case deck::SaoType::kDyn:
-      return "DYN";
-    case deck::SaoType::kFreq:
-      return "FREQ";
-    case deck::SaoType::kMode:
-      return "MODE";
-    case deck::SaoType::kChek:
-      return "CHEK";
-  }
-  return "?";
-}
 
 double ActiveLength(const model::State& s) {
   double l = 0.0;
@@ -44,10 +20,112 @@ double ActiveLength(const model::State& s) {
   return l;
 }
 
+/// Copies the deck's errors into the report; true when there were any.
+bool ReportDeckErrors(const deck::Diagnostics& diags, StartupReport* report) {
+  if (!diags.has_errors()) return false;
+  for (const deck::Diagnostic& d : diags.all()) {
+    if (d.severity != deck::Severity::kError) continue;
+    report->errors.push_back({diags.Format(d), d.pos.line, d.pos.column});
+  }
+  return true;
+}
+
+/// The index of the first problem that built, or -1.
+int FirstBuiltProblem(const run::CheckedDeck& checked) {
+  for (std::size_t i = 0; i < checked.builds.size(); ++i) {
+    if (checked.builds[i]) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+/// Runs the problem's DEAD and LIVE SAOs in order up to its first DYN or TSSS (which goes to
+/// `*dyn_sao`; a TSSS is replaced by an empty DYN), each through its Analysis from `*state`.
+/// False (with the error in the report) when one fails.
+bool RunStartupStatics(const model::Model& m, const deck::Problem& p, const std::string& deck_name,
+                       deck::Diagnostics* diags, model::State* state, deck::Sao* dyn_sao,
+                       bool* has_dyn, StartupReport* report) {
+  std::vector<std::string>& msgs = report->messages;
+  for (const deck::Sao& sao : p.saos) {
+    if (sao.type == deck::SaoType::kDyn || sao.type == deck::SaoType::kTsss) {
+      *dyn_sao = sao;
+      *has_dyn = sao.type == deck::SaoType::kDyn;
+      if (sao.type == deck::SaoType::kTsss) {
+        msgs.push_back("TSSS live stepping is not available yet: stepping with Newmark");
+        *dyn_sao = deck::Sao{};
+        dyn_sao->type = deck::SaoType::kDyn;
+      }
+      return true;
+    }
+    const std::string name(deck::Keyword(sao.type));
+    if (sao.type != deck::SaoType::kDead && sao.type != deck::SaoType::kLive) {
+      msgs.push_back(name + " skipped at start-up (line " + std::to_string(sao.pos.line) + ")");
+      continue;
+    }
+    analysis::AnalysisContext context;
+    context.diags = diags;
+    analysis::AnalysisOutput r = analysis::MakeAnalysis(sao.type)->Run({m, sao, *state, context});
+    const std::string line = name + " (line " + std::to_string(sao.pos.line) +
+                             "): " + std::string(solve::ToString(r.summary.status)) + ", " +
+                             std::to_string(r.summary.iterations) + " iterations";
+    msgs.push_back(line);
+    for (const std::string& s : r.summary.messages) msgs.push_back("  " + s);
+    if (r.summary.failed()) {
+      report->errors.push_back({deck_name + ":" + std::to_string(sao.pos.line) + ":" +
+                                    std::to_string(sao.pos.column) + ": error: " + line,
+                                sao.pos.line, sao.pos.column});
+      return false;
+    }
+    *state = std::move(r.state);
+  }
+  return true;
+}
+
+/// The live DYN SAO: the deck's (or an empty DYN), without the MOVE records of the attached
+/// nodes (the attachments move them) and without INIT unless asked for.
+void PrepareLiveDyn(const LiveOptions& options, bool has_dyn, deck::Sao* dyn_sao) {
+  if (!has_dyn && dyn_sao->move.empty()) dyn_sao->type = deck::SaoType::kDyn;
+  auto& moves = dyn_sao->move;
+  moves.erase(std::remove_if(moves.begin(), moves.end(),
+                             [&](const deck::MoveRecord& mv) {
+                               return std::find(options.attached_nodes.begin(),
+                                                options.attached_nodes.end(),
+                                                mv.node) != options.attached_nodes.end();
+                             }),
+              moves.end());
+  if (!options.apply_init) dyn_sao->init.clear();
+}
+
+/// The live stepper's options: the DYN's, the ~solver choice, ~dt, live payout growth and no
+/// end time.
+solve::DynamicOptions LiveDynamicOptions(const LiveOptions& options, bool has_dyn,
+                                         const deck::Sao& dyn_sao, std::vector<std::string>* msgs) {
+  solve::DynamicOptions o =
+      has_dyn ? solve::DynamicOptions::FromSao(dyn_sao) : solve::DynamicOptions{};
+  switch (options.solver) {
+    case SolverChoice::kDeck:
+      break;
+    case SolverChoice::kDim:
+      o = o.WithMethod(solve::DynamicMethod::kDim);
+      break;
+    case SolverChoice::kTsss:
+      msgs->push_back(
+          "~solver TSSS: TSSS live stepping is not available yet: stepping with Newmark");
+      [[fallthrough]];
+    case SolverChoice::kNewmark:
+      o = o.WithMethod(solve::DynamicMethod::kNewmarkIterated);
+      break;
+  }
+  if (options.dt > 0.0) o.dt = options.dt;
+  // Live growth: a payout end appends nodes and elements as it needs them (no reserve).
+  o.payout.grow_without_reserve = true;
+  o.tmax = 1e30;  // live stepping has no end
+  return o;
+}
+
 }  // namespace
 
 bool ParseSolverChoice(const std::string& word, SolverChoice* choice) {
-  const std::string w = Upper(word);
+  const std::string w = common::Upper(word);
   if (w == "DECK") {
     *choice = SolverChoice::kDeck;
   } else if (w == "DIM") {
@@ -70,20 +148,8 @@ std::optional<LiveModel> LiveModel::Create(const LiveOptions& options, StartupRe
   report->ok = false;
   deck::Diagnostics diags(options.deck_name);
   run::CheckedDeck checked = run::CheckDeck(options.deck_text, &diags);
-  if (diags.has_errors()) {
-    for (const deck::Diagnostic& d : diags.all()) {
-      if (d.severity != deck::Severity::kError) continue;
-      report->errors.push_back({diags.Format(d), d.pos.line, d.pos.column});
-    }
-    return std::nullopt;
-  }
-  int problem = -1;
-  for (std::size_t i = 0; i < checked.builds.size(); ++i) {
-    if (checked.builds[i]) {
-      problem = static_cast<int>(i);
-      break;
-    }
-  }
+  if (ReportDeckErrors(diags, report)) return std::nullopt;
+  const int problem = FirstBuiltProblem(checked);
   if (problem < 0) {
     report->errors.push_back(
         {options.deck_name + ": error: the deck has no PROB problem to run live", 0, 0});
@@ -93,7 +159,6 @@ std::optional<LiveModel> LiveModel::Create(const LiveOptions& options, StartupRe
   live.options_ = options;
   model::BuildResult& build = *checked.builds[static_cast<std::size_t>(problem)];
   live.deck_model_ = std::make_shared<const model::Model>(std::move(build.model));
-  const model::Model& m = *live.deck_model_;
   model::State state = std::move(build.state);
   live.initial_state_ = state;
 
@@ -105,76 +170,16 @@ std::optional<LiveModel> LiveModel::Create(const LiveOptions& options, StartupRe
       break;
     }
   }
-  for (const deck::Sao& sao : p.saos) {
-    if (sao.type == deck::SaoType::kDyn || sao.type == deck::SaoType::kTsss) {
-      live.dyn_sao_ = sao;
-      live.has_dyn_ = sao.type == deck::SaoType::kDyn;
-      if (sao.type == deck::SaoType::kTsss) {
-        msgs.push_back("TSSS live stepping is not available yet: stepping with Newmark");
-        live.dyn_sao_ = deck::Sao{};
-        live.dyn_sao_.type = deck::SaoType::kDyn;
-      }
-      break;
-    }
-    if (sao.type != deck::SaoType::kDead && sao.type != deck::SaoType::kLive) {
-      msgs.push_back(std::string(SaoName(sao.type)) + " skipped at start-up (line " +
-                     std::to_string(sao.pos.line) + ")");
-      continue;
-    }
-    analysis::AnalysisContext context;
-    context.diags = &diags;
-    analysis::AnalysisOutput r = analysis::MakeAnalysis(sao.type)->Run({m, sao, state, context});
-    std::string line = std::string(SaoName(sao.type)) + " (line " + std::to_string(sao.pos.line) +
-                       "): " + std::string(solve::ToString(r.summary.status)) + ", " +
-                       std::to_string(r.summary.iterations) + " iterations";
-    msgs.push_back(line);
-    for (const std::string& s : r.summary.messages) msgs.push_back("  " + s);
-    if (r.summary.failed()) {
-      report->errors.push_back({options.deck_name + ":" + std::to_string(sao.pos.line) + ":" +
-                                    std::to_string(sao.pos.column) + ": error: " + line,
-                                sao.pos.line, sao.pos.column});
-      return std::nullopt;
-    }
-    state = std::move(r.state);
+  if (!RunStartupStatics(*live.deck_model_, p, options.deck_name, &diags, &state, &live.dyn_sao_,
+                         &live.has_dyn_, report)) {
+    return std::nullopt;
   }
-  if (!live.has_dyn_ && live.dyn_sao_.move.empty()) {
-    live.dyn_sao_.type = deck::SaoType::kDyn;
-  }
-  // The attachments move their nodes: drop the DYN's MOVE records of those nodes.
-  auto& moves = live.dyn_sao_.move;
-  moves.erase(std::remove_if(moves.begin(), moves.end(),
-                             [&](const deck::MoveRecord& mv) {
-                               return std::find(options.attached_nodes.begin(),
-                                                options.attached_nodes.end(),
-                                                mv.node) != options.attached_nodes.end();
-                             }),
-              moves.end());
-  if (!options.apply_init) live.dyn_sao_.init.clear();
+  PrepareLiveDyn(options, live.has_dyn_, &live.dyn_sao_);
   live.payout_count_ = static_cast<int>(live.dyn_sao_.payo.size());
   state.time = 0.0;
   live.static_state_ = state;
   live.state_ = state;
-
-  live.dyn_options_ =
-      live.has_dyn_ ? solve::DynamicOptions::FromSao(live.dyn_sao_) : solve::DynamicOptions{};
-  switch (options.solver) {
-    case SolverChoice::kDeck:
-      break;
-    case SolverChoice::kDim:
-      live.dyn_options_ = live.dyn_options_.WithMethod(solve::DynamicMethod::kDim);
-      break;
-    case SolverChoice::kTsss:
-      msgs.push_back(
-          "~solver TSSS: TSSS live stepping is not available yet: stepping with Newmark");
-      [[fallthrough]];
-    case SolverChoice::kNewmark:
-      live.dyn_options_ = live.dyn_options_.WithMethod(solve::DynamicMethod::kNewmarkIterated);
-      break;
-  }
-  if (options.dt > 0.0) live.dyn_options_.dt = options.dt;
-  // Live growth: a payout end appends nodes and elements as it needs them (no reserve).
-  live.dyn_options_.payout.grow_without_reserve = true;
-  live.dyn_options_.tmax = 1e30;  // live stepping has no end
+  live.dyn_options_ = LiveDynamicOptions(options, live.has_dyn_, live.dyn_sao_, &msgs);
   if (!live.StartStepper(&msgs)) {
     report->errors.push_back({options.deck_name + ": error: " + msgs.back(), 0, 0});
     return std::nullopt;
