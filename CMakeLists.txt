@@ -20,7 +20,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(muparser REQUIRED)  # user-model expressions (DRAG, TFNU, CURU)
 
 if(NOT SEADYN_CORE_ONLY)
-  # The node (issue 5): every ROS dependency below is a Debian package (scripts/setup).
+  # The node: every ROS dependency below is a Debian package (scripts/setup).
   set(SEADYN_CATKIN_COMPONENTS roscpp tf2 tf2_ros std_msgs std_srvs geometry_msgs sensor_msgs
       nav_msgs visualization_msgs diagnostic_updater nodelet rosgraph_msgs)
   find_package(catkin REQUIRED COMPONENTS ${SEADYN_CATKIN_COMPONENTS} message_generation)
@@ -215,7 +215,7 @@ if(SEADYN_BENCHMARKS)
 endif()
 
 # ---------------------------------------------------------------------------------------------
-# The node (issue 5): seadyn_ros (conversion, validation and output-building functions, the
+# The node: seadyn_ros (conversion, validation and output-building functions, the
 # ROS-free LiveModel driver, the node class), the seadyn_node executable and the nodelet.
 if(NOT SEADYN_CORE_ONLY)
   set(SEADYN_ROS_SOURCES

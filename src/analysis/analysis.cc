@@ -38,7 +38,7 @@ std::string NoAnalysisMessage(const deck::Sao& sao) {
 
 namespace internal {
 
-const char* const kLater = " not supported yet (a later issue)";
+const char* const kLater = " not supported yet";
 
 std::string Line(const deck::RawRecord& raw) { return "line " + std::to_string(raw.pos.line); }
 

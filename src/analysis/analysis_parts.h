@@ -19,7 +19,7 @@ std::unique_ptr<Analysis> MakeDynAnalysis();
 std::unique_ptr<Analysis> MakeModeAnalysis();
 std::unique_ptr<Analysis> MakeChekAnalysis();
 
-/// " not supported yet (a later issue)".
+/// " not supported yet".
 extern const char* const kLater;
 
 /// "line 12".

@@ -7,7 +7,7 @@
 //                            figures from DIR/results.json
 //   seadyn --help | --version
 //
-// Exit status (design.md): 0 success, 1 a subanalysis failed, 2 input errors (every message on
+// Exit status: 0 success, 1 a subanalysis failed, 2 input errors (every message on
 // stderr as file:line:col: error: ...).
 
 #include <unistd.h>  // isatty

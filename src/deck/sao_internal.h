@@ -53,7 +53,7 @@ enum Key {
   kAnch,
   kBuoy,
   kLine,  // 7.4
-  kBfac,  // CHEK bottom factors: this version's extension (README "CHEK bottom factors")
+  kBfac,  // CHEK bottom factors: this version's extension (doc/extensions.md)
   kKeyCount
 };
 

@@ -1,6 +1,6 @@
 // The free-field tokenizer (User's Manual section 5, title records section 6.1).
 //
-// Readings of the manual taken here (the lead copies them to the README):
+// Readings of the manual taken here (doc/readings.md, section 5):
 //  - Records. `$`/`;` end a record; two adjacent ones end it and make the rest of the line a
 //    comment tail. After a terminator, a line rest that is blank or a `*` comment belongs to
 //    the record just ended (`BLOC;  *comment` gives BLOC the comment). A record without words

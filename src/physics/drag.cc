@@ -134,7 +134,7 @@ double SphereDragCoefficient(double re, double* slope) {
     return 0.0;
   }
   if (re <= 1000.0) {
-    // "0.004 = 13.46/(Re)^0.5" in the OCR: read as 0.044 + 13.46/sqrt(Re) (design.md).
+    // "0.004 = 13.46/(Re)^0.5" in the OCR: read as 0.044 + 13.46/sqrt(Re) (doc/readings.md).
     const double r = std::sqrt(re);
     SetSlope(slope, -0.5 * 13.46 / (re * r));
     return 0.044 + 13.46 / r;

@@ -54,7 +54,7 @@ TEST(AnalysisTest, RegistryHasOneAnalysisPerTypeButFreq) {
   freq.type = deck::SaoType::kFreq;
   freq.pos = {20, 1};
   EXPECT_EQ(NoAnalysisMessage(freq),
-            "FREQ subanalysis (line 20): not supported yet (a later issue): this version runs "
+            "FREQ subanalysis (line 20): not supported yet: this version runs "
             "DEAD, LIVE, TSSS, DYN, MODE and CHEK");
 }
 
@@ -87,7 +87,7 @@ TEST(AnalysisTest, UnsupportedRecordsFailBeforeSolving) {
   const AnalysisInput in{c->model(), live, c->state(), context};
   const std::vector<std::string> why = a->Unsupported(in);
   ASSERT_EQ(why, (std::vector<std::string>{"SURF record (line 27): surface currents are not "
-                                           "supported yet (a later issue)"}));
+                                           "supported yet"}));
   const AnalysisOutput out = a->Run(in);
   EXPECT_TRUE(out.summary.failed());
   EXPECT_EQ(out.summary.messages, why);

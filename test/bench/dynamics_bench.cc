@@ -1,6 +1,7 @@
-// Benchmarks of the time-domain integrators (issue 4 acceptance, "Speed"): the OrcaFlex chain
-// moorings of shared/reference/orcaflex-chain (41, 76 and 170 elements) under the A1 heave
-// (2 m, 10 s), continued for 3600 s of simulated time from the DEAD equilibrium:
+// Benchmarks of the time-domain integrators: the OrcaFlex chain
+// moorings of the OrcaFlex reference data in test/solve/reference/orcaflex-chain (41, 76 and 170
+// elements) under the A1 heave (2 m, 10 s), continued for 3600 s of simulated time from the DEAD
+// equilibrium:
 //  - BM_Newmark/N: iterated implicit Newmark (ours), trapezoidal rule (β 1/4, γ 1/2), at
 //    Δt = 0.05 s (the step of test/solve/dynamics_orcaflex_test.cc), RERR 1e-4, DERR −1e-5;
 //  - BM_NewmarkCoarse/N: the same at Δt = 0.1 s;
@@ -20,7 +21,7 @@
 // OrcaFlex's (counters dmin_pct, dmax_pct: the accuracy the speed is measured at; omitted when
 // the reference files are not found: set SEADYN_SOURCE_DIR to the source tree).
 //
-// Live stepping (issue 5 acceptance, "a 1,000-element tether keeps real time"): BM_LiveTether/N
+// Live stepping: BM_LiveTether/N
 // does what seadyn_node does on test/ros/decks/tether_N.sdn (N = 100, 1000) under
 // scripts/demo_figures: the deck's DEAD, then its DYN with the iterated Newmark (the node's
 // default solver), stepped by Stepper::AdvanceTo in calls of 0.02 s (one per 50 Hz publish) with

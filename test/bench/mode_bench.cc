@@ -1,4 +1,4 @@
-// Benchmarks of MODE (issue 6 acceptance, "Speed"): the lowest 20 modes of a hanging line in
+// Benchmarks of MODE: the lowest 20 modes of a hanging line in
 // water (lumped mass with added mass, fixed at the top) of N nodes, through SolveModes as the
 // session calls it (static problem setup, tangent, mass, reduction, eigensolution, shapes):
 //  - BM_Mode/N, the automatic solver: N = 3,000 must take at most 0.5 s, N = 100 at most 5 ms

@@ -1,4 +1,4 @@
-// Benchmarks of the static solver (issue 3 acceptance, "Speed"):
+// Benchmarks of the static solver:
 //  - BM_Catenary1000: a 1,000-element elastic catenary between supports at different heights,
 //    from its LINE (NCAT 2) guess to RERR = 1e-6 with MNR (target: at most 20 ms on the
 //    project's 2-core machine);

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest for seadyn_node's inputs in the time domain (issue 5), dynamics.test: the hanging
+"""rostest for seadyn_node's inputs in the time domain, dynamics.test: the hanging
 cable with a winch at its top (test/ros/decks/hanging_payout.sdn), stepped unthrottled.
 
 Checks: a payout rate on ~payout_rate grows the paid-out length by rate x simulation time

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest for seadyn_node's run_mode and run_check (issue 6) on test/ros/decks/hanging_services.sdn,
+"""rostest for seadyn_node's run_mode and run_check on test/ros/decks/hanging_services.sdn,
 started paused (services.test), so that the live state is the start-up DEAD state.
 
 Checks: run_mode's frequencies, periods and shapes equal `seadyn run`'s MODE after the same DEAD

@@ -1,4 +1,4 @@
-// Tests of the writers: results.json (design.md's results contract: field names, order, values,
+// Tests of the writers: results.json (the results contract: field names, order, values,
 // no NaN), the CSV tables and report.txt, on hand-made results.
 
 #include "seadyn/run/results.h"

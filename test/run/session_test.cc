@@ -177,10 +177,9 @@ TEST(SessionTest, UnsupportedSubanalysisFailsAndTheRestOfTheProblemIsSkipped) {
   EXPECT_EQ(freq.type, SaoType::kFreq);
   EXPECT_TRUE(freq.failed());
   EXPECT_FALSE(freq.skipped);
-  EXPECT_EQ(freq.messages,
-            std::vector<std::string>{
-                "FREQ subanalysis (line 12): not supported yet (a later issue): this version runs "
-                "DEAD, LIVE, TSSS, DYN, MODE and CHEK"});
+  EXPECT_EQ(freq.messages, std::vector<std::string>{
+                               "FREQ subanalysis (line 12): not supported yet: this version runs "
+                               "DEAD, LIVE, TSSS, DYN, MODE and CHEK"});
   EXPECT_TRUE(freq.frames.empty());
   for (int k = 2; k < 4; ++k) {
     EXPECT_TRUE(p.analyses[k].skipped);
@@ -203,7 +202,7 @@ TEST(SessionTest, FreqIsNotSupportedYet) {
   const AnalysisResult& a = r->result.problems[0].analyses.at(0);
   ASSERT_EQ(a.messages.size(), 1U);
   EXPECT_EQ(a.messages[0],
-            "FREQ subanalysis (line 11): not supported yet (a later issue): this version runs "
+            "FREQ subanalysis (line 11): not supported yet: this version runs "
             "DEAD, LIVE, TSSS, DYN, MODE and CHEK");
 }
 
@@ -244,10 +243,10 @@ TEST(SessionTest, SurfaceLoadsHeadingSweepsAndStrummingAreNotSupportedYet) {
   const AnalysisResult& live = r->result.problems[0].analyses.at(0);
   EXPECT_EQ(live.messages,
             (std::vector<std::string>{
-                "SURF record (line 12): surface currents are not supported yet (a later issue)",
-                "WIND record (line 13): surface winds are not supported yet (a later issue)",
+                "SURF record (line 12): surface currents are not supported yet",
+                "WIND record (line 13): surface winds are not supported yet",
                 "STEP record (line 14), words 4-5 (HEDINC, HEDEND): heading sweeps are not "
-                "supported yet (a later issue)"}));
+                "supported yet"}));
   // DEAD has no flow to amplify; a LIVE with CEPS = 0 runs; the default CEPS does not.
   const ProblemResult& p2 = r->result.problems[1];
   ASSERT_EQ(p2.analyses.size(), 3U);
@@ -270,8 +269,7 @@ TEST(SessionTest, ShipsAreNotSupportedYet) {
       &stub);
   EXPECT_TRUE(stub.calls.empty());
   EXPECT_EQ(r->result.problems[0].analyses.at(0).messages,
-            std::vector<std::string>{
-                "SHIP record 1 (line 12): ships are not supported yet (a later issue)"});
+            std::vector<std::string>{"SHIP record 1 (line 12): ships are not supported yet"});
 }
 
 TEST(SessionTest, NonFiniteResultFailsTheSubanalysis) {

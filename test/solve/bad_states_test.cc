@@ -1,4 +1,4 @@
-// Bad states (issue 3 acceptance): a structure with a free rigid-body motion, a slack
+// Bad states: a structure with a free rigid-body motion, a slack
 // structure with no dummy tension and an MNR run that diverges each end failed, with the
 // manual's section 10.3 messages (EQUATION DECOMPOSITION FAILED ON ROW r naming its node and
 // direction, SINGULAR EQUATIONS WITH NUMERICAL DAMPING FACTOR OF v, DIVERGENCE ON STEP s AT λ),

@@ -1,4 +1,4 @@
-// Validation of the static solver against independent solutions (issue 3 acceptance):
+// Validation of the static solver against independent solutions:
 //  - the elastic catenary between fixed supports at different heights, against the exact
 //    solution of the discrete N-element model (test/solve/reference/discrete_chain.h) and
 //    Irvine's continuous elastic catenary (elastic_catenary.h), for N = 20, 40, 80;

@@ -1,6 +1,6 @@
 // SolveDynamic (include/seadyn/solve/dynamics.h): output and restart schedules, the
-// bit-for-bit continuation from a restart point (issue 4.5, the solver side), the divergence
-// messages of section 10.3 (issue 4 "bad runs"), INIT, IMPA and MOVE.
+// bit-for-bit continuation from a restart point (the solver side), the divergence
+// messages of section 10.3 ("bad runs"), INIT, IMPA and MOVE.
 
 #include <gtest/gtest.h>
 

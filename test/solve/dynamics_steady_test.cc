@@ -1,5 +1,5 @@
 // A DYN started from a static equilibrium with constant inputs must stay at that equilibrium
-// (issue 4): the dynamic force model (drag from the velocity relative to the fluid, the towing
+//: the dynamic force model (drag from the velocity relative to the fluid, the towing
 // velocity of moved nodes, bodies, added mass) must agree with the static one. Example 8.1's
 // towed body (config/decks/towed_body_approach1.sdn): its final LIVE equilibrium in the current
 // of 212.8 in/s, then a DYN (DIM, RFB, iterated Newmark)

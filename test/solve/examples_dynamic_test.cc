@@ -1,4 +1,4 @@
-// The User's Manual section 8 examples through the time domain (issue 4 acceptance), run as
+// The User's Manual section 8 examples through the time domain, run as
 // `seadyn run` runs them (run::RunSession on the shipped decks of config/decks, TMAX and the
 // output interval changed where a test needs a longer or finer run):
 //  - 8.1 with 8.4's turn manoeuvre (towed_body_dynamic.sdn) runs its 30 s;

@@ -1,5 +1,5 @@
 // Tests of the nodal mass (include/seadyn/solve/mass.h): totals against the element and body
-// masses of the design.md readings, the direction of the line added mass in each kind, the
+// masses of the doc/readings.md, the direction of the line added mass in each kind, the
 // consistent element blocks, and the allocation-free Update after a payout.
 
 #include "seadyn/solve/mass.h"

@@ -1,4 +1,4 @@
-// Node numbering does not matter (issue 3 acceptance, section 9's numbering advice made
+// Node numbering does not matter (section 9's numbering advice made
 // unnecessary by the fill-reducing ordering): a 100-element catenary numbered in order and the
 // same catenary with its nodes numbered in a scrambled order (and reversed) give the same
 // answer to 1e-9, in the same number of iterations. The solve-time ratio is measured in

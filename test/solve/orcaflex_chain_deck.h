@@ -1,14 +1,14 @@
 #pragma once
-// The OrcaFlex chain moorings of shared/reference/orcaflex-chain as SEADYN decks for the time
-// domain (test/solve/dynamics_orcaflex_test.cc, test/bench/dynamics_bench.cc): the line in
-// water (FLUI, 1025 kg/m³), weight in water as G3 (MED 1), CAMC 1, a user drag model
-// (DRAG 1: C_N 1.37, C_T 2.01 about d by default), the seabed as a bottom limit (LIMI JANCR 1
-// at the anchor depth, LLOC on the interior nodes; rigid by default, or elastic: ChainModel),
-// a DEAD from a guessed layout, then a DYN with the
-// fairlead (the last node) heaved by a TFUN sine of amplitude A and period 10 s from T = −10 s
-// as the ZZP1_A1/A2 motion files (z = A sin(2π(t + 10)/10)), its amplitude ramped in over the
-// 10 s run-in (TR = 10: the motion files start at full velocity, which sends an undamped
-// axial shock through the nearly taut chain).
+// The OrcaFlex chain moorings of the OrcaFlex reference data in test/solve/reference/orcaflex-chain
+// as SEADYN decks for the time domain (test/solve/dynamics_orcaflex_test.cc,
+// test/bench/dynamics_bench.cc): the line in water (FLUI, 1025 kg/m³), weight in water as G3 (MED
+// 1), CAMC 1, a user drag model (DRAG 1: C_N 1.37, C_T 2.01 about d by default), the seabed as a
+// bottom limit (LIMI JANCR 1 at the anchor depth, LLOC on the interior nodes; rigid by default, or
+// elastic: ChainModel), a DEAD from a guessed layout, then a DYN with the fairlead (the last node)
+// heaved by a TFUN sine of amplitude A and period 10 s from T = −10 s as the ZZP1_A1/A2 motion
+// files (z = A sin(2π(t + 10)/10)), its amplitude ramped in over the 10 s run-in (TR = 10: the
+// motion files start at full velocity, which sends an undamped axial shock through the nearly taut
+// chain).
 
 #include <array>
 #include <cmath>

@@ -1,6 +1,7 @@
-// External static reference: the three chain moorings of shared/reference/orcaflex-chain
-// (OrcaFlex / MoorDyn quasi-static case, 50, 200 and 600 m of water; README's static
-// fairlead / anchor tensions 991.6 / 2065.4 / 5232.6 kN and 826.2 / 1402.2 / 3244.2 kN).
+// External static reference: the three chain moorings of the OrcaFlex reference data in
+// test/solve/reference/orcaflex-chain (OrcaFlex / MoorDyn quasi-static case, 50, 200 and 600 m of
+// water; README's static fairlead / anchor tensions 991.6 / 2065.4 / 5232.6 kN and 826.2 / 1402.2 /
+// 3244.2 kN).
 //
 // Two SEADYN models of each line, both in SI units (N, m), Z up, no fluid record (G3 is the
 // chain's weight in water, 3324.39 N/m):
@@ -19,7 +20,7 @@
 // are within 0.01 % of the continuous line at the fairlead reaction): the 50 m line is nearly
 // taut, its tension changes by 1 % for a 0.06 m (1.5e-4) change of its 410 m length, and
 // the README's codes model the seabed (elastic, with friction) and the end tension in their
-// own ways, which SEADYN's frictionless rigid limit does not (README: "a few per cent of
+// own ways, which SEADYN's frictionless rigid limit does not (doc/validation.md: "a few per cent of
 // difference in the anchor tension is expected, less in the fairlead tension").
 
 #include <gtest/gtest.h>

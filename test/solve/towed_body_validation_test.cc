@@ -1,4 +1,4 @@
-// Validation of the static solver on the towed body of the User's Manual example 8.1 (issue 3
+// Validation of the static solver on the towed body of the User's Manual example 8.1 (
 // acceptance):
 //  - the approaches of tables 8-1, 8-2 and 8-3 (config/decks/towed_body_approach{1,2,3}.sdn,
 //    with table 8-5's DRAGCO as a DRAG data set) reach the same equilibrium, node positions

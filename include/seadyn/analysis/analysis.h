@@ -170,7 +170,7 @@ class Analysis {
   virtual ~Analysis() = default;
   virtual deck::SaoType type() const = 0;
   /// What this version cannot run of input.sao (and the problem's records) yet, one message
-  /// each ("SURF record (line 31): surface currents are not supported yet (a later issue)");
+  /// each ("SURF record (line 31): surface currents are not supported yet");
   /// empty when Run can go. MODE and CHEK name theirs from Run.
   virtual std::vector<std::string> Unsupported(const AnalysisInput& input) const;
   /// Runs the SAO from input.start. Failures (Unsupported's messages, numerical failure, input
@@ -182,7 +182,7 @@ class Analysis {
 std::unique_ptr<Analysis> MakeAnalysis(deck::SaoType type);
 
 /// The message for an SAO that has no analysis: "FREQ subanalysis (line 20): not supported
-/// yet (a later issue): this version runs DEAD, LIVE, TSSS, DYN, MODE and CHEK".
+/// yet: this version runs DEAD, LIVE, TSSS, DYN, MODE and CHEK".
 std::string NoAnalysisMessage(const deck::Sao& sao);
 
 }  // namespace seadyn::analysis

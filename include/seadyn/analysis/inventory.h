@@ -122,7 +122,7 @@ int CountBuoys(const Inventory& inventory, double outside_diameter);
 ///     (a reading of the manual, not a number from DM-26).
 /// (b) Not found in the sources the manual names: the DM-26 (1968) text and the NCEL
 ///     handbooks' tables of these five bottom classes were not in the public material searched
-///     (session 3: the search tool's docs, pages and code corpora; DM-26's later volumes
+///     (not in the public sources searched: DM-26's later volumes
 ///     26.5/26.6 of 1985-86, UFC 4-159-03 and NCEL TDS 83-08R give size-dependent holding
 ///     curves for mud and sand, H = H_R (W/W_R)^b, not per-class factors). No number is made up:
 ///     these codes need CAPY or a factor on a BFAC record.

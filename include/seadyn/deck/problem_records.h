@@ -235,7 +235,7 @@ struct LimiRecord {
   double tolerance = 0.0;                ///< TOLIM, word 3: limit tolerance (L)
   double release_factor = 1.001;         ///< RELFAC, word 4: release factor in DYN (default 1.001)
   LimitKind kind = LimitKind::kSurface;  ///< JANCR, word 5
-  /// Our extension (words 6 to 9, bottom limits only; README "Elastic seabed"): KBOT > 0 makes
+  /// Our extension (words 6 to 9, bottom limits only; doc/extensions.md): KBOT > 0 makes
   /// the limit an elastic, frictional seabed instead of the manual's rigid limit. A node below
   /// it by p is pushed up by N = max(0, KBOT·p + CBOT·dp/dt)·a, a the node's contact area (Σ
   /// over its elements of diameter·l0/2), and its sliding velocity u along the seabed is
@@ -308,7 +308,7 @@ struct TablePoint {
 /// Maximum number of points in a MATE table (section 6.13 word 8; appendix J).
 inline constexpr int kMaxTablePoints = 20;
 
-/// MATE: material table entry (section 6.13). Word layout (design.md reading): words 9-10 are
+/// MATE: material table entry (section 6.13). Word layout (doc/readings.md): words 9-10 are
 /// a and b (IE = 0) or the first table point; words 11-12 the damping parameters CA1 and EA1;
 /// a table continues in pairs at words 13-14, 15-16, ... Word count: 12 when IE is 0 or 1,
 /// else 14 + 2*(IE-2).

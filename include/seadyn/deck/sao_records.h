@@ -457,7 +457,7 @@ struct CheckRequest {
   double safety_factor = 1.0;        ///< SAFAC, word 7 (default 1)
 };
 
-/// BFAC (this version's extension, not in the manual; README "CHEK bottom factors"): the
+/// BFAC (this version's extension, not in the manual; doc/extensions.md): the
 /// anchor bottom factor of one bottom code for the inventory anchors of this CHEK subanalysis,
 ///   BFAC, JCODE, FACTOR, ICODE
 /// word 2 JCODE the bottom factor code 1-5 (required), word 3 FACTOR the multiplier of the

@@ -4,7 +4,7 @@
 /// buoyancy of lines and bodies in them, mass and added mass, and flow velocities (FLOW 6.7,
 /// CURR 7.1.1). Units are the deck's own (F, L, T).
 ///
-/// Readings (README):
+/// Readings (doc/readings.md):
 ///  - Vertical. "Up" is against gravity: model.flags.gravity.Height(p) = -sign * p[axis].
 ///    FDEPTH is a coordinate along the gravity axis, so the surface of fluid i lies at the
 ///    height Height(FDEPTH e_axis) = -sign * FDEPTH. With IDIR = +2 (gravity acts in +Y, "up"
@@ -22,7 +22,8 @@
 ///    pi D^3 / 6 (sphere, BLEN = 0) or pi D^2 / 4 * BLEN (in-line cylinder); in medium j its
 ///    net buoyancy is ADM + (gamma_j - gamma_MEDMB) * volume. The body's medium is the fluid at
 ///    its node.
-///  - Masses (design.md): line mass per unstretched length (G3 + gamma_MED pi d^2/4) / g; body
+///  - Masses (doc/readings.md): line mass per unstretched length (G3 + gamma_MED pi d^2/4) / g;
+///  body
 ///    mass (gamma_MEDMB volume - ADM) / g. Added mass: CAMC rho_j pi d^2/4 per length (normal
 ///    direction) for lines, BAMC rho_j volume for bodies.
 ///  - Flow (FLOW): code 1 is the uniform field FLPAR(1..3); a negative code -N is the user

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The State of a model: what the subanalyses change. A plain value; solvers take a
-/// `const Model&` and a State, and return a new State (design.md).
+/// `const Model&` and a State, and return a new State (doc/architecture.md).
 ///
 /// Layout: node i (0-based, deck node i + 1) owns entries 3i, 3i+1, 3i+2 (X, Y, Z) of
 /// `positions`, `velocities` and `fixity`; element e (0-based) owns entry e of
@@ -43,13 +43,13 @@ struct State {
   /// uninterrupted run bit for bit (solve::DynamicContext::continuation). All zero: none (a
   /// DYN that does not continue ignores them and starts afresh).
   struct StepControl {
-    double time_step = 0.0;       ///< the current (nominal) time step DT (T); 0 = none
-    double time_step_limit = 0.0; ///< its upper bound (DT given or estimated, T)
-    int reductions = 0;           ///< successive time-step reductions (KONVRT count)
-    int good_steps = 0;           ///< converged steps since the last change (JMPDT count)
-    int steps = 0;                ///< DYN steps taken in the run so far
-    double last_output = 0.0;     ///< time of the last output frame (DTOUT schedule)
-    double last_save = 0.0;       ///< time of the last restart point (DTRSRT schedule)
+    double time_step = 0.0;        ///< the current (nominal) time step DT (T); 0 = none
+    double time_step_limit = 0.0;  ///< its upper bound (DT given or estimated, T)
+    int reductions = 0;            ///< successive time-step reductions (KONVRT count)
+    int good_steps = 0;            ///< converged steps since the last change (JMPDT count)
+    int steps = 0;                 ///< DYN steps taken in the run so far
+    double last_output = 0.0;      ///< time of the last output frame (DTOUT schedule)
+    double last_save = 0.0;        ///< time of the last restart point (DTRSRT schedule)
   } step_control;
 
   Eigen::Vector3d position(NodeId n) const { return positions.segment<3>(3 * n.index()); }

@@ -13,7 +13,7 @@
 /// Curve: y(x) = y0 + a·(cosh((x − x0)/a) − 1), a = H/w, (x0, y0) the vertex. Tension
 /// T(x) = H·cosh((x − x0)/a) = H + w·(y − y0) = sqrt(H² + (w·s)²), s the arc from the vertex.
 ///
-/// Readings taken here (README):
+/// Readings taken here (doc/readings.md):
 ///  - w (GCATW) > 0 hangs down. w < 0 (buoyant) is accepted for the free catenary and hangs
 ///    upward (a < 0, the mirror image); it is rejected for a line laid on the bottom.
 ///    w = 0, H ≤ 0, ends vertically aligned (h = 0) and coincident ends are errors (a

@@ -3,11 +3,11 @@
 /// Drag coefficients (appendix C built-ins and user DRAG models) and the drag forces on line
 /// elements and lumped bodies, with their derivatives for the tangent matrices.
 ///
-/// Readings (README):
+/// Readings (doc/readings.md):
 ///  - Re = V d / nu (C-1, C-3, C-4): V the relative speed (sphere), its normal part |V_n|
 ///    (Re) or its tangential part |V_t| (Re_T), d the line's DIAM or the body's DBU.
 ///  - Sphere (C-2): C_D = 0 for Re <= 0.1; 0.044 + 13.46/sqrt(Re) for 0.1 < Re <= 1000 (the
-///    OCR's "0.004 = 13.46/..." read as design.md says: it is continuous with 0.47 at 1000);
+///    OCR's "0.004 = 13.46/..." read as doc/readings.md says: it is continuous with 0.47 at 1000);
 ///    0.47 for 1000 < Re <= 1e5; 0.12 above.
 ///  - Cylinders and cables (C-5): C_N = 0 for Re <= 0.1; 0.45 + 5.93/Re^0.33 for
 ///    0.1 < Re <= 400; 1.27 for 400 < Re <= 1e5 (the manual writes both "Re <= 400" and
@@ -19,7 +19,7 @@
 ///    INDRAG != 0 -> a component with drag code 0 uses the built-ins, one with code NUM != 0
 ///    calls user DRAG model NUM as DRAGCO(INDRAG, ITYPE, NUM, REN, RET, CN, CT), ITYPE 1
 ///    sphere, 2 cylindrical buoy, 3 cable (table 8-5). For a sphere CN is C_D and RET is 0.
-///  - Line drag per unit stretched length (design.md): normal 1/2 rho C_N d |V_n| V_n,
+///  - Line drag per unit stretched length (doc/readings.md): normal 1/2 rho C_N d |V_n| V_n,
 ///    tangential 1/2 rho C_T d |V_t| V_t, V = fluid velocity minus element velocity, split
 ///    along the element's direction n = (x2 - x1)/l. Element force = that times the stretched
 ///    length l, lumped half to each node.

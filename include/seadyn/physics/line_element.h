@@ -4,7 +4,7 @@
 /// (KOMP = 0 tension-only, KOMP = 1 compression) and the bottom-limited catenary element
 /// (KOMP = −1, 6.6 note 4). Each gives its end forces, its tension and a 3×3 tangent stiffness.
 ///
-/// Conventions (docs/issue 3 architecture): an element exerts f1 on its node 1 and f2 on its
+/// Conventions (doc/architecture.md): an element exerts f1 on its node 1 and f2 on its
 /// node 2 (forces ON the nodes). The structure's residual is R = loads + Σ element end forces,
 /// the tangent K = −dR/dx. For a two-node element whose end forces depend only on
 /// d = x2 − x1 and with f1 = −f2, K_e = [k −k; −k k], k = −∂f2/∂x2.
@@ -64,7 +64,7 @@ LineResponse StraightElement(const Eigen::Vector3d& x1, const Eigen::Vector3d& x
 // ---------------------------------------------------------------------------------------------
 // Catenary element (KOMP = −1)
 //
-// Readings of 6.6 note 4 taken here (README):
+// Readings of 6.6 note 4 taken here (doc/readings.md):
 //  - The lower of the two nodes (by height along `up`) is the bottom-limited one: the seabed is
 //    the horizontal plane through it, rigid and frictionless. The other node is the top.
 //  - The elastic catenary (Irvine; as in MoorDyn's catenary routine): s is the unstretched arc

@@ -6,7 +6,7 @@
 /// element carries one uniform tension T(ε). Units: tension in the deck's force unit F,
 /// strain dimensionless; the damping parameters CA1 (F·T) and EA1 (F) are carried, not used here.
 ///
-/// Readings of the manual taken here (README):
+/// Readings of the manual taken here (doc/readings.md):
 ///  - IE = 0, power law: T = a·ε^b for ε > 0 (a = word 9, b = word 10; b = 1 makes a = EA).
 ///    For ε ≤ 0 a tension-only element (KOMP = 0) is slack, T = 0. An element that supports
 ///    compression (KOMP = 1) uses the odd extension T = −a·|ε|^b.

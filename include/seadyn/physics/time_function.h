@@ -2,7 +2,7 @@
 /// \file
 /// Time functions of the TFUN library (section 6.18) and the static variation ramp.
 ///
-/// Readings (README; the manual's figures for the built-ins are missing from the OCR):
+/// Readings (doc/readings.md; the manual's figures for the built-ins are missing from the OCR):
 ///  - Code 1, ramp build-up/decay, TPARM T1 F1 T2 F2: F = F1 for T <= T1, linear from (T1, F1)
 ///    to (T2, F2), F = F2 for T >= T2 (held, not extrapolated). T2 <= T1 is a step at T1
 ///    (F1 before, F2 from T1 on).

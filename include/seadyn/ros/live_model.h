@@ -14,7 +14,7 @@
 ///    SOLU/TIME words); without one, an empty DYN. MOVE records of attached nodes are dropped
 ///    (the attachment moves them); TMAX is ignored (live stepping has no end).
 ///  - A TSSS SAO or `~solver: TSSS`: TSSS live stepping is not available yet (solve/tsss.h is
-///    another issue): the start-up reports it and steps with Newmark instead.
+///    not in this version): the start-up reports it and steps with Newmark instead.
 ///  - The paid-out length is the change of the total unstretched length of the active
 ///    elements since start-up (one payout end; several ends share it).
 ///  - MODE on demand (run_mode): about the live state (or a fresh LIVE equilibrium from it),

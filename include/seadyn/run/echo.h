@@ -9,7 +9,7 @@
 ///
 /// Transit time (IPRO = 1) is the axial wave transit time l / c with c = sqrt(EA/m), EA the
 /// material's tangent stiffness dT/dε at the element's initial strain and m its mass per
-/// unit unstretched length (G3 + γ_ref·πd²/4)/g (design.md); it is left blank without gravity
+/// unit unstretched length (G3 + γ_ref·πd²/4)/g (doc/readings.md); it is left blank without gravity
 /// (no mass can be derived from weights) or for a zero stiffness. Slope is the angle of the
 /// element above the horizontal plane (degrees), or its direction cosines without gravity.
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Progress of the time-domain subanalyses (DYN, TSSS) of `seadyn run` (issue 4.7): on a
+/// Progress of the time-domain subanalyses (DYN, TSSS) of `seadyn run`: on a
 /// terminal a bar refreshed in place (carriage return, no newline until the end), otherwise
 /// plain lines, one at each tenth of the simulated interval; none with --quiet.
 ///

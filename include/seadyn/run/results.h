@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// results.json (design.md, "Results contract") and the `--csv` tables of `seadyn run`.
+/// results.json (the results contract: README, `seadyn run`) and the `--csv` tables of `seadyn
+/// run`.
 ///
 /// results.json:
 ///
@@ -54,7 +55,7 @@
 ///   elements.csv  frame,time,element,n1,n2,tension,strain,length,unstretched,active
 ///   reactions.csv frame,time,node,fx,fy,fz
 /// one row per frame × node / element / reaction; numbers in shortest round-trip form, a
-/// non-finite one left empty. Strain is the engineering strain (l − l0)/l0 (design.md).
+/// non-finite one left empty. Strain is the engineering strain (l − l0)/l0 (doc/readings.md).
 
 #include <string>
 #include <vector>

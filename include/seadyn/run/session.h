@@ -28,7 +28,7 @@
 ///    directory) and CHEK analysis::RunChecks (the State is unchanged). A DYN or TSSS whose
 ///    payout grew the model (TimeDomainDetail::grown_model) leaves that model to the later SAOs
 ///    of the problem (AnalysisResult::model). FREQ, which has no analysis, fails with "not
-///    supported yet (a later issue)". So do, naming the record (the analyses' checks), SURF,
+///    supported yet". So do, naming the record (the analyses' checks), SURF,
 ///    WIND, SHIP records in a DEAD, LIVE, TSSS or DYN, heading sweeps (STEP words 4-5) and
 ///    strumming (a STRU data set with a LIVE whose CEPS, SOLU word 10, is not 0).
 ///  - REST TYPE LIVE of a record saved by a TSSS continues that TSSS at the record's time

@@ -1,10 +1,10 @@
 #pragma once
 /// \file
 /// The nodal mass of a model in a State: structural mass of the line elements and bodies plus
-/// their added mass (User's Manual sections 2, 3, 6.4-6.6, 6.13; design.md readings). Shared
+/// their added mass (User's Manual sections 2, 3, 6.4-6.6, 6.13; doc/readings.md). Shared
 /// by the time-domain integrators (DYN, TSSS with payout) and MODE.
 ///
-/// Readings (README):
+/// Readings (doc/readings.md):
 ///  - Line element e of unstretched length l0 (State::unstretched_lengths), material with G3,
 ///    DIAM d, reference medium MED and CAMC: structural mass (G3 + γ_MED·πd²/4)/g per unit
 ///    unstretched length (model::LineMassPerLength), added mass CAMC·ρ_j·πd²/4 per unit

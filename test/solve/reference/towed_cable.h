@@ -13,7 +13,7 @@
 ///   dF/dp = −f(τ, T),   dr/dp = (1 + T/EA)·τ,   τ = F/|F|,  T = |F|,
 ///   f = (0, −w) + (1 + T/EA)·½ρd·[C_N(Re_n)·|V_n|·V_n + C_T(Re_t)·|V_t|·V_t],
 ///   V_t = (V·τ)·τ, V_n = V − V_t, Re_n = |V_n|·d/ν, Re_t = |V_t|·d/ν  (V = (U, 0)),
-/// i.e. the drag per unit stretched length of design.md, the weight w per unit unstretched
+/// i.e. the drag per unit stretched length of doc/readings.md, the weight w per unit unstretched
 /// length (in the fluid). In tangent/angle form (τ = (−cos φ, sin φ), φ the angle below the
 /// horizontal seen from the tow point) these are the classical towed-cable equations
 ///   dT/dp = −f·τ,   T·dφ/dp = ±f·ν̂ (the normal component);
@@ -23,7 +23,7 @@
 ///
 /// Drag coefficients are functions given by the caller; AppendixCCable, AppendixCSphere and
 /// Table85Cable below are this file's own transcriptions of User's Manual appendix C (with
-/// design.md's reading of the garbled sphere branch) and of table 8-5's DRAGCO.
+/// the reading (doc/readings.md) of the garbled sphere branch) and of table 8-5's DRAGCO.
 
 #include <array>
 #include <cmath>
@@ -60,7 +60,7 @@ inline std::array<double, 2> AppendixCCable(double re_n, double re_t) {
 }
 
 /// Appendix C, equation C-2 (spheres); the second branch read as 0.044 + 13.46/√Re
-/// (design.md).
+/// (doc/readings.md).
 inline double AppendixCSphere(double re) {
   if (re <= 0.1) return 0.0;
   if (re <= 1000.0) return 0.044 + 13.46 / std::sqrt(re);

@@ -3,7 +3,7 @@
 /// Reference solution (test only, independent of the code under test): a vertical line hung
 /// from a fixed top with a weight at its lower end, discretised into N equal elements with the
 /// weight of each element lumped half to each of its end nodes, for a power-law or a tabular
-/// tension–strain law (User's Manual 6.13; the readings of design.md: T = a·ε^b; a table is
+/// tension–strain law (User's Manual 6.13; the readings of doc/readings.md: T = a·ε^b; a table is
 /// piecewise linear with its end segments' slopes continued).
 ///
 /// Counting elements from the bottom, k = 1..N, element k carries exactly
