@@ -64,7 +64,7 @@ set(SEADYN_CORE_SOURCES
   src/deck/user_records.cc
   src/model/model.cc
   src/model/builder.cc
-  src/solve/static_problem.cc
+  src/solve/force_model.cc
   src/solve/sparse_solver.cc
   src/solve/static_solver.cc
   src/solve/viscous_relaxation.cc
@@ -118,7 +118,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/physics/user_models_test.cc
   test/deck/user_records_test.cc
   test/model/builder_test.cc
-  test/solve/static_problem_test.cc
+  test/solve/force_model_test.cc
   test/solve/sparse_solver_test.cc
   test/solve/static_solver_test.cc
   test/solve/static_options_test.cc

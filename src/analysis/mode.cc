@@ -16,8 +16,8 @@
 #include <optional>
 #include <utility>
 
+#include "seadyn/solve/force_model.h"
 #include "seadyn/solve/sparse_solver.h"
-#include "seadyn/solve/static_problem.h"
 
 namespace seadyn::analysis {
 namespace {
@@ -182,14 +182,14 @@ ModeResult SolveModes(const model::Model& model, const deck::Sao& sao, const Mod
   if (!model.flags.dynamics) return fail("PROB JDYN = -1: NO MASS TERMS (MODE NOT ALLOWED)");
 
   // The structure's tangent from the static problem of the MODE SAO (its FIX, FREE and MOVE
-  // records; StaticProblem::Create accepts MODE SAOs).
+  // records; ForceModel::Create accepts MODE SAOs).
   solve::StaticContext sc;
   sc.diags = context.diags;
   sc.label = label;
   sc.user_models = context.user_models;
   solve::Summary failure;
-  std::optional<solve::StaticProblem> problem =
-      solve::StaticProblem::Create(model, sao, sc, state, &failure);
+  std::optional<solve::ForceModel> problem =
+      solve::ForceModel::Create(model, sao, sc, state, &failure);
   if (!problem) {
     result.summary = failure;
     result.summary.status = solve::SolveStatus::kFailed;

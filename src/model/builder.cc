@@ -1636,7 +1636,7 @@ void Builder::InitialState() {
       l0 = l / (1.0 + strain);
     }
     // ISIGO 1, 2: SIG (or TENS) are dummy tensions (6.6 note 2), kept for the solvers' first
-    // tangent (solve/static_problem.h) even where ISIGO 2 computes the actual tension.
+    // tangent (solve/force_model.h) even where ISIGO 2 computes the actual tension.
     if (model_.initial_state != InitialState::kEquilibrium) el.dummy_tension = el.initial_tension;
     el.unstretched_length = l0;
     el.initial_tension = tension;

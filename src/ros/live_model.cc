@@ -404,8 +404,8 @@ void LiveModel::RebuildForceProblem() {
   solve::StaticContext context;
   context.user_models = model().user_models.get();
   solve::Summary failure;
-  auto p = solve::StaticProblem::Create(model(), dyn_sao_, context, state_, &failure);
-  force_problem_ = p ? std::make_unique<solve::StaticProblem>(std::move(*p)) : nullptr;
+  auto p = solve::ForceModel::Create(model(), dyn_sao_, context, state_, &failure);
+  force_problem_ = p ? std::make_unique<solve::ForceModel>(std::move(*p)) : nullptr;
   force_model_ = &model();
   force_r_.resize(3 * model().node_count());
 }

@@ -121,7 +121,7 @@ bool Fail(std::string* why, std::string text) {
 std::string ElementName(int e) { return "element " + Num(e + 1); }
 std::string NodeName(int n) { return "node " + Num(n + 1); }
 
-/// Collects the setup errors in the Summary and the Diagnostics (as static_problem.cc).
+/// Collects the setup errors in the Summary and the Diagnostics (as force_model.cc).
 class SetupErrors {
  public:
   SetupErrors(deck::Diagnostics* diags, Summary* summary) : diags_(diags), summary_(summary) {}

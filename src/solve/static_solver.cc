@@ -189,7 +189,7 @@ bool OutputSchedule::Due(double load_factor) {
   return false;
 }
 
-void AppendFrame(StaticProblem& problem, double load_factor, const Eigen::VectorXd& x,
+void AppendFrame(ForceModel& problem, double load_factor, const Eigen::VectorXd& x,
                  const Eigen::VectorXd& r, std::vector<Frame>* frames) {
   Frame f;
   f.load_factor = load_factor;
@@ -205,7 +205,7 @@ namespace {
 
 class StaticRun {
  public:
-  StaticRun(StaticProblem& problem, const StaticOptions& options)
+  StaticRun(ForceModel& problem, const StaticOptions& options)
       : p_(problem),
         o_(options),
         schedule_(options.steps, options.startup_substeps),
@@ -726,7 +726,7 @@ class StaticRun {
     return std::move(result_);
   }
 
-  StaticProblem& p_;
+  ForceModel& p_;
   const StaticOptions& o_;
   StepSchedule schedule_;
   OutputSchedule output_;
@@ -751,8 +751,7 @@ class StaticRun {
 StaticResult SolveStatic(const model::Model& model, const deck::Sao& sao,
                          const StaticContext& context, model::State state) {
   Summary failure;
-  std::optional<StaticProblem> problem =
-      StaticProblem::Create(model, sao, context, state, &failure);
+  std::optional<ForceModel> problem = ForceModel::Create(model, sao, context, state, &failure);
   if (!problem) {
     StaticResult r;
     r.summary = std::move(failure);

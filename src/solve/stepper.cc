@@ -10,9 +10,9 @@
 #include "seadyn/deck/record_reader.h"
 #include "seadyn/physics/time_function.h"
 #include "seadyn/physics/user_models.h"
+#include "seadyn/solve/force_model.h"
 #include "seadyn/solve/payout.h"
 #include "seadyn/solve/sparse_solver.h"
-#include "seadyn/solve/static_problem.h"
 #include "seadyn/solve/static_solver.h"
 
 namespace seadyn::solve {
@@ -191,14 +191,14 @@ bool DynamicOptions::IsValid(std::string* why) const {
 // ---------------------------------------------------------------------------------------------
 
 struct Stepper::Impl {
-  // Owned copies (stable addresses: the StaticProblem keeps pointers to them).
+  // Owned copies (stable addresses: the ForceModel keeps pointers to them).
   std::unique_ptr<model::Model> model;
   std::unique_ptr<deck::Sao> sao;
   DynamicOptions options;
   std::string label;
   const physics::UserModels* user_models = nullptr;
   std::unique_ptr<physics::UserModelEvaluator> user;
-  std::optional<StaticProblem> problem;
+  std::optional<ForceModel> problem;
 
   int n = 0;   // 3NN
   int ne = 0;  // NE
@@ -413,7 +413,7 @@ bool Stepper::Impl::Setup(const model::State& start, const DynamicContext& conte
   sc.diags = context.diags;
   sc.label = label;
   sc.user_models = context.user_models;
-  problem = StaticProblem::Create(*model, *sao, sc, start, failure);
+  problem = ForceModel::Create(*model, *sao, sc, start, failure);
   if (!problem) return false;
   user_models = context.user_models != nullptr ? context.user_models : model->user_models.get();
   if (user_models != nullptr) user = physics::UserModelEvaluator::Create(*user_models);

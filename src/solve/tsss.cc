@@ -121,7 +121,7 @@ class TsssRun {
     pctx.label = label_;
     pctx.start_load_factor = 0.0;
     Summary failure;
-    problem_ = StaticProblem::Create(model(), sao_, pctx, state_, &failure);
+    problem_ = ForceModel::Create(model(), sao_, pctx, state_, &failure);
     if (!problem_) {
       for (std::string& m : failure.messages) Message(std::move(m));
       return false;
@@ -471,7 +471,7 @@ class TsssRun {
   ///     element at t_ at the same unstretched distance from its inner node (the payout point
   ///     when that material was still on the winch), the new payout node from the payout
   ///     point, a reel-in node from the payout point.
-  /// A topology change rebuilds the StaticProblem on a copy of the model; the Payout's own
+  /// A topology change rebuilds the ForceModel on a copy of the model; the Payout's own
   /// state is snapshotted. A step that fails undoes all of it (UndoPayoutStep) before it is
   /// halved; CommitPayoutStep keeps it once the step converged.
   bool PredictPayout(double t1, std::vector<Motion>* moves) {
@@ -592,7 +592,7 @@ class TsssRun {
     problem_.reset();
     step_rebuilt_ = true;
     step_counts_changed_ = report.counts_changed();
-    problem_ = StaticProblem::Create(*trial_model_, sao_, pctx, s, &failure);
+    problem_ = ForceModel::Create(*trial_model_, sao_, pctx, s, &failure);
     if (!problem_) {
       for (std::string& msg : failure.messages) Message(std::move(msg));
       return false;
@@ -749,8 +749,8 @@ class TsssRun {
   // pointers are swapped, never the models.
   std::unique_ptr<model::Model> own_model_;
   std::unique_ptr<model::Model> trial_model_;  // PredictPayout's copy for the step's events
-  std::optional<StaticProblem> problem_;
-  std::optional<StaticProblem> backup_problem_;  // the problem at t_ while a rebuilt one is tried
+  std::optional<ForceModel> problem_;
+  std::optional<ForceModel> backup_problem_;  // the problem at t_ while a rebuilt one is tried
   std::optional<Payout> payout_;
   Payout::Snapshot snapshot_;                  // the Payout at t_ (PredictPayout)
   std::vector<std::string> pending_messages_;  // the step's event messages, kept on success

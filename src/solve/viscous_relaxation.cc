@@ -149,7 +149,7 @@ bool Fail(const std::string& why, Summary* summary) {
 }
 
 // Checks the VR words of SOLU; fills the failure message.
-bool CheckOptions(const StaticProblem& problem, const StaticOptions& options, double alpha,
+bool CheckOptions(const ForceModel& problem, const StaticOptions& options, double alpha,
                   double step, Summary* summary) {
   const std::string where = problem.label() + ", SOLU record, ";
   if (!(alpha > 0.0 && alpha <= 1.0)) {
@@ -183,11 +183,11 @@ int VrTrace::Count(VrEvent event) const {
                     [event](const VrIteration& i) { return i.event == event; }));
 }
 
-StaticResult SolveViscousRelaxation(StaticProblem& problem, const StaticOptions& options) {
+StaticResult SolveViscousRelaxation(ForceModel& problem, const StaticOptions& options) {
   return SolveViscousRelaxation(problem, options, nullptr);
 }
 
-StaticResult SolveViscousRelaxation(StaticProblem& problem, const StaticOptions& options,
+StaticResult SolveViscousRelaxation(ForceModel& problem, const StaticOptions& options,
                                     VrTrace* trace_out) {
   VrTrace local_trace;
   VrTrace& trace = trace_out != nullptr ? *trace_out : local_trace;

@@ -5,8 +5,8 @@
 //  - BM_CatenaryIteration/N: the same problem for N = 100 ... 100,000 elements, reported as
 //    time per MNR iteration (counter us_per_iteration), which must grow linearly with N;
 //  - BM_IterationKernel/N: one full Newton iteration's work through the solver's own pieces
-//    (StaticProblem::Residual, Tangent, SparseSolver::Factorize, Solve) on the start state,
-//    without the once-per-solve setup (StaticProblem::Create, the pattern and its AMD
+//    (ForceModel::Residual, Tangent, SparseSolver::Factorize, Solve) on the start state,
+//    without the once-per-solve setup (ForceModel::Create, the pattern and its AMD
 //    analysis), which the whole-solve figure above amortises over only 3-4 iterations;
 //  - BM_Catenary100Ordered / BM_Catenary100Scrambled: a 100-element catenary numbered along
 //    the line and in a scrambled order (same positions): the solve times agree within 20 %.
@@ -169,9 +169,9 @@ struct Kernel {
     if (!p.ok) return;
     seadyn::solve::StaticContext context;
     seadyn::solve::Summary failure;
-    problem = seadyn::solve::StaticProblem::Create(p.checked.builds[0]->model,
-                                                   p.checked.deck.problems[0].saos[0], context,
-                                                   p.checked.builds[0]->state, &failure);
+    problem = seadyn::solve::ForceModel::Create(p.checked.builds[0]->model,
+                                                p.checked.deck.problems[0].saos[0], context,
+                                                p.checked.builds[0]->state, &failure);
     if (!problem) return;
     k = problem->MakeTangentMatrix();
     solver.Analyze(k);
@@ -185,7 +185,7 @@ struct Kernel {
     return problem->Residual(1.0, x, &r) && problem->Tangent(1.0, x, options, &k) &&
            solver.Factorize(k).ok() && solver.Solve(r, &dx);
   }
-  std::optional<seadyn::solve::StaticProblem> problem;
+  std::optional<seadyn::solve::ForceModel> problem;
   seadyn::solve::SparseMatrix k;
   seadyn::solve::SparseSolver solver;
   seadyn::solve::TangentOptions options;
@@ -268,7 +268,7 @@ Timing Time(const Prepared& p, int repeats) {
   return out;
 }
 
-/// The table: per element count the setup (StaticProblem::Create, the tangent pattern
+/// The table: per element count the setup (ForceModel::Create, the tangent pattern
 /// and SparseSolver::Analyze, as SolveStatic does them), one MNR iteration's kernels, the MNR
 /// iterations and the whole solve (LINE guess to RERR = 1e-6), with its page faults.
 void PrintScalingTable(const char* title) {

@@ -1,4 +1,4 @@
-// The elastic, frictional seabed (LIMI words 6 to 9, our extension; static_problem.h) against
+// The elastic, frictional seabed (LIMI words 6 to 9, our extension; force_model.h) against
 // closed forms, through the deck path (read, built, SolveStatic, Stepper as SolveDynamic runs
 // them).
 //

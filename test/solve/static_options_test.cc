@@ -16,7 +16,7 @@
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"
 #include "seadyn/model/builder.h"
-#include "seadyn/solve/static_problem.h"
+#include "seadyn/solve/force_model.h"
 #include "seadyn/solve/static_solver.h"
 
 namespace seadyn::solve {
@@ -178,8 +178,8 @@ TEST(StaticOptionsCurrent, LiveVariationCodeScalesTheFluidLoadsNotTheVelocity) {
   const double lambda[5] = {0.5, 1.0, 1.0, 0.5, 1.0};
   for (int i = 0; i < 5; ++i) {
     Summary failure;
-    std::optional<StaticProblem> p =
-        StaticProblem::Create(c->built->model, c->sao(i + 1), ctx, dead.state, &failure);
+    std::optional<ForceModel> p =
+        ForceModel::Create(c->built->model, c->sao(i + 1), ctx, dead.state, &failure);
     ASSERT_TRUE(p) << Join(failure.messages);
     std::string why;
     ASSERT_TRUE(p->Residual(p->FactorsAt(lambda[i]), x, &r[i], &why)) << why;
@@ -193,8 +193,8 @@ TEST(StaticOptionsCurrent, LiveVariationCodeScalesTheFluidLoadsNotTheVelocity) {
   EXPECT_LT((r[2] - r[4] - 0.25 * drag_full).cwiseAbs().maxCoeff(), 1e-12 * scale);
   // −1 at λ = 1: no drag (the LIVE without a CURR record).
   Summary failure;
-  std::optional<StaticProblem> removed =
-      StaticProblem::Create(c->built->model, c->sao(1), ctx, dead.state, &failure);
+  std::optional<ForceModel> removed =
+      ForceModel::Create(c->built->model, c->sao(1), ctx, dead.state, &failure);
   ASSERT_TRUE(removed);
   Eigen::VectorXd r_end(x.size());
   ASSERT_TRUE(removed->Residual(removed->FactorsAt(1.0), x, &r_end));
@@ -230,8 +230,8 @@ TEST(StaticOptionsLoads, LvarMinusOneRemovesALoadSetAndJdliRampsGravity) {
   for (int i = 0; i < 3; ++i) {
     StaticContext ctx;
     Summary failure;
-    std::optional<StaticProblem> p =
-        StaticProblem::Create(f->built->model, f->sao(i), ctx, f->built->state, &failure);
+    std::optional<ForceModel> p =
+        ForceModel::Create(f->built->model, f->sao(i), ctx, f->built->state, &failure);
     ASSERT_TRUE(p) << Join(failure.messages);
     const LoadFactors lf = p->FactorsAt(0.25);
     gravity.push_back(lf.gravity);

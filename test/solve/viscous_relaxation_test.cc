@@ -14,7 +14,7 @@
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"
 #include "seadyn/model/builder.h"
-#include "seadyn/solve/static_problem.h"
+#include "seadyn/solve/force_model.h"
 #include "seadyn/solve/static_solver.h"
 
 namespace seadyn::solve {
@@ -36,8 +36,8 @@ class VrRun {
       context.diags = &diags_;
       if (sao.method == deck::SolutionMethod::kVrr || sao.method == deck::SolutionMethod::kVrs) {
         Summary failure;
-        std::optional<StaticProblem> problem =
-            StaticProblem::Create(build_->model, sao, context, state, &failure);
+        std::optional<ForceModel> problem =
+            ForceModel::Create(build_->model, sao, context, state, &failure);
         if (!problem) {
           StaticResult r;
           r.summary = failure;

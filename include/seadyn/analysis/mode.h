@@ -3,7 +3,7 @@
 /// MODE (User's Manual section 7.2): natural frequencies and mode shapes of the linearised
 /// structure about the current State, K_T φ = ω² M φ on the free components.
 ///
-///  - K_T is the static tangent stiffness −∂R/∂x of solve::StaticProblem (static_problem.h)
+///  - K_T is the static tangent stiffness −∂R/∂x of solve::ForceModel (force_model.h)
 ///    at the State's positions (element axial and geometric stiffness, catenary elements'
 ///    stiffness; drag is not in the tangent). Load factor 1.
 ///  - M is the nodal mass of solve/mass.h, by default the manual's diagonal lumped mass with
@@ -38,7 +38,7 @@
 ///    message "MODE n HAS NEGATIVE EIGENVALUE <λ>: THE STATE IS NOT STABLE"; λ = 0 (a mechanism)
 ///    gives ω = 0 and period = +infinity (the JSON writer writes null).
 ///
-/// Failures (Summary status failed, message, no modes): what StaticProblem::Create refuses
+/// Failures (Summary status failed, message, no modes): what ForceModel::Create refuses
 /// (unsupported features, bad FIX/FREE/MOVE records, "... not supported yet"), no free
 /// component ("MODE subanalysis: NO FREE COMPONENTS: EVERY COMPONENT IS CONSTRAINED"), a free
 /// component without mass ("MODE subanalysis: NODE 5 COMPONENT Y IS FREE BUT HAS NO MASS"),

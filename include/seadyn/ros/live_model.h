@@ -35,7 +35,7 @@
 #include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
-#include "seadyn/solve/static_problem.h"
+#include "seadyn/solve/force_model.h"
 #include "seadyn/solve/static_solver.h"
 #include "seadyn/solve/stepper.h"
 #include "seadyn/solve/summary.h"
@@ -190,7 +190,7 @@ class LiveModel {
   std::vector<std::string> startup_messages_;
   std::optional<deck::Sao> deck_check_;
   // The force model for ForceAtNode (rebuilt when the stepper's model changes).
-  std::unique_ptr<solve::StaticProblem> force_problem_;
+  std::unique_ptr<solve::ForceModel> force_problem_;
   const model::Model* force_model_ = nullptr;
   Eigen::VectorXd force_r_;
 };

@@ -76,7 +76,7 @@
 #include "seadyn/run/check.h"
 #include "seadyn/run/progress.h"
 #include "seadyn/solve/dynamics.h"
-#include "seadyn/solve/static_problem.h"
+#include "seadyn/solve/force_model.h"
 #include "seadyn/solve/static_solver.h"
 #include "seadyn/solve/summary.h"
 

@@ -105,7 +105,7 @@
 #include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
-#include "seadyn/solve/static_problem.h"
+#include "seadyn/solve/force_model.h"
 #include "seadyn/solve/summary.h"
 
 namespace seadyn::physics {
@@ -172,9 +172,9 @@ struct PayoutEvent {
   /// the reserve.
   model::ElementId element;
   /// The model's node and element counts changed (kGrowth): every object sized by the model
-  /// (StaticProblem, NodalMass, solver workspaces, output buffers) must be re-created. Any
+  /// (ForceModel, NodalMass, solver workspaces, output buffers) must be re-created. Any
   /// other event except kReserveExhausted and kStop changes the active set and fixity:
-  /// re-create the StaticProblem and the mass all the same (topology_changed()).
+  /// re-create the ForceModel and the mass all the same (topology_changed()).
   bool counts_changed = false;
   /// Says what happened, naming the SAO, the record (or "live payout end n") and the numbers,
   /// e.g. "DYN subanalysis, PAYO record 1: MITOSIS at T = 2502.5: element 5 enters with
@@ -260,7 +260,7 @@ class Payout {
   /// The unstretched length end `end`'s payout element will have after Advance(t0, t1, ...)
   /// on `state`, before any event (line length stops and the minimum element length applied),
   /// changing nothing. For an integrator that takes the step's equations at t1 with l0(t1)
-  /// (l0 implicit: StaticProblem::SetUnstretchedLength with it before solving the step, then
+  /// (l0 implicit: ForceModel::SetUnstretchedLength with it before solving the step, then
   /// Advance after accepting it). An explicit l0 (the step solved with l0(t0)) lags the payout
   /// by rate·Δt, a tension error of EA·rate·Δt/l0 that jumps when a mitosis makes the payout
   /// element short. False with `*why` when a user TFUN fails (`*l0` is then the current one).
@@ -297,7 +297,7 @@ class Payout {
   /// unstretched lengths in `state` and performs the events due at t1 on `model` and `state`
   /// (`state->time` is not changed). Fills `report` (cleared first). Without events only
   /// State::unstretched_lengths of the payout elements (status(i).payout_element) changed:
-  /// the integrator passes them on (StaticProblem::SetUnstretchedLength, mass Update). False
+  /// the integrator passes them on (ForceModel::SetUnstretchedLength, mass Update). False
   /// with `*why` on a non-finite rate or mismatched sizes (nothing changed then).
   bool Advance(double t0, double t1, model::Model* model, model::State* state, PayoutReport* report,
                std::string* why = nullptr);

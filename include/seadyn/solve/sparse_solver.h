@@ -34,7 +34,7 @@
 #include <string>
 #include <vector>
 
-#include "seadyn/solve/static_problem.h"
+#include "seadyn/solve/force_model.h"
 
 namespace seadyn::solve {
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The static subanalyses DEAD and LIVE (User's Manual sections 3, 7.1.14, 7.1.15, 9, 10.3):
-/// SolveStatic runs the SAO's solution method (SOLU SOPTN) on its StaticProblem and returns
+/// SolveStatic runs the SAO's solution method (SOLU SOPTN) on its ForceModel and returns
 /// the final State, the output frames and the reactions, with a Summary.
 ///
 /// Methods here: MNR (modified Newton-Raphson, default), RFB (residual feedback), SLI
@@ -103,7 +103,7 @@
 #include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
-#include "seadyn/solve/static_problem.h"
+#include "seadyn/solve/force_model.h"
 #include "seadyn/solve/summary.h"
 
 namespace seadyn::solve {
@@ -146,7 +146,7 @@ struct StaticOptions {
   /// NUP (SOLU word 11, "update option flag (let default)"), our reading: NUP = n > 0 makes
   /// MNR correct each iteration for the drag's position derivative (left out of the symmetric
   /// K_T): n defect-correction sweeps δ ← K̃⁻¹(R − K_d δ), K_d = −∂(drag)/∂x
-  /// (StaticProblem::DragStiffnessProduct), with the factorised K̃; they converge when the
+  /// (ForceModel::DragStiffnessProduct), with the factorised K̃; they converge when the
   /// spectral radius of K̃⁻¹K_d is below 1 (towed body of 8.1: about 0.27). 0: none (default).
   int nup = 0;
 
@@ -179,9 +179,9 @@ class OutputSchedule {
   double last_ = 0.0;
 };
 
-/// Appends the frame at (λ, x) to `frames`: the state (StaticProblem::MakeState) and the
+/// Appends the frame at (λ, x) to `frames`: the state (ForceModel::MakeState) and the
 /// reactions of the residual `r` at x.
-void AppendFrame(StaticProblem& problem, double load_factor, const Eigen::VectorXd& x,
+void AppendFrame(ForceModel& problem, double load_factor, const Eigen::VectorXd& x,
                  const Eigen::VectorXd& r, std::vector<Frame>* frames);
 
 /// Runs the DEAD or LIVE subanalysis `sao` from `state` (the start state; its tensions are the
@@ -192,6 +192,6 @@ StaticResult SolveStatic(const model::Model& model, const deck::Sao& sao,
 
 /// VRR and VRS, implemented in src/solve/viscous_relaxation.cc (declared here so that
 /// SolveStatic can dispatch to it). `problem` is set up for the SAO from its start state.
-StaticResult SolveViscousRelaxation(StaticProblem& problem, const StaticOptions& options);
+StaticResult SolveViscousRelaxation(ForceModel& problem, const StaticOptions& options);
 
 }  // namespace seadyn::solve

@@ -1,16 +1,16 @@
 #pragma once
 /// \file
 /// The time-domain integrators of DYN (User's Manual sections 3, 7.1.14, 7.1.17, 9, 10.3) as a
-/// stepper: `Stepper::Create` sets up the problem once (force model = StaticProblem, nodal
+/// stepper: `Stepper::Create` sets up the problem once (force model = ForceModel, nodal
 /// mass = solve/mass.h), `AdvanceTo` advances a State to a target time with inputs that may
 /// change between calls (the live node, issue 4.6), `Step` takes one time step (SolveDynamic,
 /// solve/dynamics.h, drives it with its output and restart schedule).
 ///
-/// Equations of motion on the free components (component c = 3i + j as StaticProblem):
+/// Equations of motion on the free components (component c = 3i + j as ForceModel):
 ///     M a + C_R v = F(x, v, t),   C_R = DALPHA·M + DBETA·K_T (SOLU note 3),
-/// F = StaticProblem::Residual at the time's load factors (LOAD/LVAR sets and CURR from their
+/// F = ForceModel::Residual at the time's load factors (LOAD/LVAR sets and CURR from their
 /// TFUNs, gravity held at 1), the drag from the fluid velocity relative to the nodes
-/// (StaticProblem::SetKinematics), plus the material damping of each straight element (6.13
+/// (ForceModel::SetKinematics), plus the material damping of each straight element (6.13
 /// note 4): Kelvin, an axial force CA1·dε/dt added to the tension; Reid-NOAA likewise with
 /// the dashpot CA1 in series with the spring EA1 (a Maxwell branch in parallel with the law,
 /// its tension State::viscous_tensions integrated exactly for a constant strain rate over the
@@ -34,7 +34,7 @@
 ///    large steps (β = 1/4, γ = 1/2 unless TIME gives BETNEW/GAMNEW). A Newton correction
 ///    that reduces DNORM by less than 0.7 is halved (a tension-only element switching between
 ///    slack and taut otherwise makes a 2-cycle). K* includes (γ/(βΔt)) times the drag's
-///    velocity Jacobian (StaticProblem::drag_damping, diagonal) and the Kelvin dashpots.
+///    velocity Jacobian (ForceModel::drag_damping, diagonal) and the Kelvin dashpots.
 ///  DNORM in DYN (SOLU note 2: "the norm selection is the opposite of the static one"):
 ///  DERR > 0 the correction relative to the step's increment, √(Σδ²/ΣΔq²); DERR < 0 the RMS
 ///  correction √(Σδ²/N) (L). RNORM as the static RERR (RERR > 0 relative to T_max).
@@ -54,9 +54,9 @@
 /// converged steps at a reduced step it is doubled, never above its upper bound; JMPDT = 0: no
 /// growth.
 ///
-/// Constraints and motion: FIX/FREE and limits as StaticProblem. MOVE (codes 1, 2, 3 with TFUN
+/// Constraints and motion: FIX/FREE and limits as ForceModel. MOVE (codes 1, 2, 3 with TFUN
 /// factors; MVC 0 holds the factor at 1; a component with MC 0 in a DYN MOVE record stays
-/// where it is — read as: it keeps its State constraint code, as StaticProblem does): code 1 x =
+/// where it is — read as: it keeps its State constraint code, as ForceModel does): code 1 x =
 /// x_start + AMP·f(t), v, a from f's derivatives; code 2 v = AMP·f(t), x by the trapezoidal rule;
 /// code 3 a = AMP·f(t), v and x integrated exactly for a linear a. No limit on the number of moved
 /// nodes. Limits are imposed when a free node crosses them (its velocity and acceleration
@@ -94,9 +94,9 @@
 #include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
+#include "seadyn/solve/force_model.h"
 #include "seadyn/solve/mass.h"
 #include "seadyn/solve/payout.h"
-#include "seadyn/solve/static_problem.h"
 #include "seadyn/solve/summary.h"
 
 namespace seadyn::physics {

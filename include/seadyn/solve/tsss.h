@@ -18,7 +18,7 @@
 ///  - Drag uses the fluid velocity relative to the nodes. Inertia is neglected but the nodes
 ///    move: their velocity over a step is (x(t) − x(t − Δt))/Δt (backward Euler; prescribed
 ///    components: their motion's rate), so a towed line feels its tow speed. The iteration's
-///    tangent gets the drag damping C/Δt on its diagonal (StaticProblem::drag_damping), which
+///    tangent gets the drag damping C/Δt on its diagonal (ForceModel::drag_damping), which
 ///    also steadies it. Without a FLUI record this changes nothing: each step is exactly the
 ///    LIVE solution at t.
 ///  - Iteration per step: Newton with a new tangent every iteration (K_T + DMU·D + C/Δt),
@@ -39,7 +39,7 @@
 ///    at the line's strain; a reel-in merge puts the inner node at the payout point); (3) a
 ///    reel-in that merged past the payout element's own length is carried on by the rest;
 ///    (4) the nodes that changed place take, for the drag velocities, the position of the
-///    same material at the step's start. A topology change rebuilds the StaticProblem on a
+///    same material at the step's start. A topology change rebuilds the ForceModel on a
 ///    copy of the model; a step that fails is undone (Payout::Snapshot, the previous problem)
 ///    and halved as any other. Without (1) a step paying out more than the payout element's
 ///    stretch starts from a slack payout element with everything below it unsupported
@@ -59,7 +59,7 @@
 #include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
-#include "seadyn/solve/static_problem.h"
+#include "seadyn/solve/force_model.h"
 #include "seadyn/solve/static_solver.h"
 #include "seadyn/solve/summary.h"
 

@@ -98,7 +98,7 @@
 
 #include <vector>
 
-#include "seadyn/solve/static_problem.h"
+#include "seadyn/solve/force_model.h"
 #include "seadyn/solve/static_solver.h"
 
 namespace seadyn::solve {
@@ -160,7 +160,7 @@ struct VrTrace {
 /// (anything else is treated as VRR). Options out of range (DALPHA outside (0, 1], DBETA ≤ 0,
 /// DMU < 0, LMITER < 1) give a failed Summary naming the SOLU word, e.g. "DEAD subanalysis,
 /// SOLU record, word 6 (DALPHA): the VR integration parameter must be in (0, 1], found 1.5".
-StaticResult SolveViscousRelaxation(StaticProblem& problem, const StaticOptions& options,
+StaticResult SolveViscousRelaxation(ForceModel& problem, const StaticOptions& options,
                                     VrTrace* trace);
 
 }  // namespace seadyn::solve

@@ -1,4 +1,4 @@
-#include "seadyn/solve/static_problem.h"
+#include "seadyn/solve/force_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -124,17 +124,17 @@ void DofMap::Assign(const std::vector<bool>& free) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// StaticProblem: setup
+// ForceModel: setup
 
-StaticProblem::StaticProblem() = default;
-StaticProblem::StaticProblem(StaticProblem&&) noexcept = default;
-StaticProblem& StaticProblem::operator=(StaticProblem&&) noexcept = default;
-StaticProblem::~StaticProblem() = default;
+ForceModel::ForceModel() = default;
+ForceModel::ForceModel(ForceModel&&) noexcept = default;
+ForceModel& ForceModel::operator=(ForceModel&&) noexcept = default;
+ForceModel::~ForceModel() = default;
 
-std::optional<StaticProblem> StaticProblem::Create(const model::Model& model, const deck::Sao& sao,
-                                                   const StaticContext& context,
-                                                   const model::State& start, Summary* failure) {
-  StaticProblem p;
+std::optional<ForceModel> ForceModel::Create(const model::Model& model, const deck::Sao& sao,
+                                             const StaticContext& context,
+                                             const model::State& start, Summary* failure) {
+  ForceModel p;
   p.model_ = &model;
   p.sao_ = &sao;
   Summary local;
@@ -143,11 +143,10 @@ std::optional<StaticProblem> StaticProblem::Create(const model::Model& model, co
     summary->status = SolveStatus::kFailed;
     return std::nullopt;
   }
-  return std::optional<StaticProblem>(std::move(p));
+  return std::optional<ForceModel>(std::move(p));
 }
 
-bool StaticProblem::Setup(const StaticContext& context, const model::State& start,
-                          Summary* summary) {
+bool ForceModel::Setup(const StaticContext& context, const model::State& start, Summary* summary) {
   const model::Model& m = *model_;
   const deck::Sao& sao = *sao_;
   SetupErrors errors(context.diags, summary);
@@ -587,7 +586,7 @@ bool StaticProblem::Setup(const StaticContext& context, const model::State& star
   return true;
 }
 
-void StaticProblem::BuildPattern() {
+void ForceModel::BuildPattern() {
   // The lower triangle in 3x3 node blocks, built column by column in linear time: node n's
   // neighbours m > n (through any element) in increasing order; column 3n + j holds rows
   // 3n + j .. 3n + 2 of its own block, then the three rows of each neighbour.
@@ -667,7 +666,7 @@ void StaticProblem::BuildPattern() {
   }
 }
 
-void StaticProblem::RebuildDofs() {
+void ForceModel::RebuildDofs() {
   const int nc = component_count();
   free_scratch_.resize(static_cast<std::size_t>(nc));
   for (int c = 0; c < nc; ++c) {
@@ -680,7 +679,7 @@ void StaticProblem::RebuildDofs() {
 // ---------------------------------------------------------------------------------------------
 // Loads and constraints
 
-LoadFactors StaticProblem::FactorsAt(double load_factor) const {
+LoadFactors ForceModel::FactorsAt(double load_factor) const {
   LoadFactors f;
   f.gravity = RampFactor(gravity_ramp_, load_factor);
   for (int s = 0; s < 3; ++s) {
@@ -691,7 +690,7 @@ LoadFactors StaticProblem::FactorsAt(double load_factor) const {
   return f;
 }
 
-void StaticProblem::ApplyPrescribed(double load_factor, Eigen::VectorXd* x) const {
+void ForceModel::ApplyPrescribed(double load_factor, Eigen::VectorXd* x) const {
   if (time_domain_) return;  // DYN/TSSS: the caller sets them from the TFUNs
   for (const Prescribed& p : prescribed_) {
     if (p.motion != deck::MotionCode::kDisplacement) continue;  // MODE: held at the start
@@ -699,7 +698,7 @@ void StaticProblem::ApplyPrescribed(double load_factor, Eigen::VectorXd* x) cons
   }
 }
 
-bool StaticProblem::EvaluateFlows(const Eigen::VectorXd& x, std::string* why) {
+bool ForceModel::EvaluateFlows(const Eigen::VectorXd& x, std::string* why) {
   // NFLUID < 0: the field (times CURMUL, without the TFUN factor, which is applied at each
   // evaluation) at the start positions and the SAO's start time.
   const model::Model& m = *model_;
@@ -721,8 +720,8 @@ bool StaticProblem::EvaluateFlows(const Eigen::VectorXd& x, std::string* why) {
   return true;
 }
 
-bool StaticProblem::FlowAt(const Eigen::Vector3d& p, double flow_factor, Eigen::Vector3d* v,
-                           std::string* why) {
+bool ForceModel::FlowAt(const Eigen::Vector3d& p, double flow_factor, Eigen::Vector3d* v,
+                        std::string* why) {
   if (flow_override_) {
     *v = flow_override_(p, time_);
     if (!v->allFinite()) {
@@ -739,8 +738,8 @@ bool StaticProblem::FlowAt(const Eigen::Vector3d& p, double flow_factor, Eigen::
   return physics::FlowVelocity(field, p, time_, flow_scale_ * flow_factor, user_.get(), v, why);
 }
 
-bool StaticProblem::EvaluateTfun(int index, double time, physics::TimeFunctionValue* out,
-                                 std::string* why) {
+bool ForceModel::EvaluateTfun(int index, double time, physics::TimeFunctionValue* out,
+                              std::string* why) {
   if (index < 0) {
     *out = physics::TimeFunctionValue{1.0, 0.0, 0.0};
     return true;
@@ -749,7 +748,7 @@ bool StaticProblem::EvaluateTfun(int index, double time, physics::TimeFunctionVa
                                        time, user_.get(), out, why);
 }
 
-bool StaticProblem::TimeFactors(double time, LoadFactors* factors, std::string* why) {
+bool ForceModel::TimeFactors(double time, LoadFactors* factors, std::string* why) {
   if (!time_domain_) {
     *factors = FactorsAt(1.0);
     return true;
@@ -765,23 +764,23 @@ bool StaticProblem::TimeFactors(double time, LoadFactors* factors, std::string* 
   return true;
 }
 
-bool StaticProblem::PrescribedFunction(int i, double time, physics::TimeFunctionValue* out,
-                                       std::string* why) {
+bool ForceModel::PrescribedFunction(int i, double time, physics::TimeFunctionValue* out,
+                                    std::string* why) {
   return EvaluateTfun(prescribed_[static_cast<std::size_t>(i)].time_function, time, out, why);
 }
 
-void StaticProblem::SetKinematics(const Eigen::VectorXd* node_velocities, double time) {
+void ForceModel::SetKinematics(const Eigen::VectorXd* node_velocities, double time) {
   time_ = time;
   moving_ = node_velocities != nullptr;
   if (moving_) velocities_ = *node_velocities;
 }
 
-void StaticProblem::SetFlowOverride(
+void ForceModel::SetFlowOverride(
     std::function<Eigen::Vector3d(const Eigen::Vector3d& x, double t)> flow) {
   flow_override_ = std::move(flow);
 }
 
-void StaticProblem::AddElementGravity(int e, double sign) {
+void ForceModel::AddElementGravity(int e, double sign) {
   const ElementData& d = elements_[static_cast<std::size_t>(e)];
   if (!d.active || d.kind == model::ElementKind::kCatenary || !model_->flags.gravity.active()) {
     return;
@@ -792,13 +791,13 @@ void StaticProblem::AddElementGravity(int e, double sign) {
   gravity_load_.segment<3>(3 * d.b) += 0.5 * sign * w;
 }
 
-void StaticProblem::SetUnstretchedLength(int element, double l0) {
+void ForceModel::SetUnstretchedLength(int element, double l0) {
   AddElementGravity(element, -1.0);
   elements_[static_cast<std::size_t>(element)].l0 = l0;
   AddElementGravity(element, 1.0);
 }
 
-void StaticProblem::MovePrescribed(int from_node, int to_node) {
+void ForceModel::MovePrescribed(int from_node, int to_node) {
   if (from_node == to_node) return;
   for (std::size_t i = 0; i < prescribed_.size(); ++i) {
     Prescribed& p = prescribed_[i];
@@ -811,7 +810,7 @@ void StaticProblem::MovePrescribed(int from_node, int to_node) {
   RebuildDofs();
 }
 
-void StaticProblem::DragStiffnessProduct(const Eigen::VectorXd& dx, Eigen::VectorXd* out) const {
+void ForceModel::DragStiffnessProduct(const Eigen::VectorXd& dx, Eigen::VectorXd* out) const {
   if (out->size() != dx.size()) out->resize(dx.size());
   out->setZero();
   if (element_drag_.size() != elements_.size()) return;  // no fluid: no drag
@@ -830,8 +829,8 @@ void StaticProblem::DragStiffnessProduct(const Eigen::VectorXd& dx, Eigen::Vecto
   }
 }
 
-void StaticProblem::ScatterElementBlock(int e, const Eigen::Matrix3d& block, double off_sign,
-                                        double* v) const {
+void ForceModel::ScatterElementBlock(int e, const Eigen::Matrix3d& block, double off_sign,
+                                     double* v) const {
   const ElementData& d = elements_[static_cast<std::size_t>(e)];
   const ElementSlots& s = element_slots_[static_cast<std::size_t>(e)];
   const std::vector<bool>& free = free_scratch_;
@@ -857,7 +856,7 @@ void StaticProblem::ScatterElementBlock(int e, const Eigen::Matrix3d& block, dou
   }
 }
 
-void StaticProblem::AddDampingMatrix(double scale, SparseMatrix* m) const {
+void ForceModel::AddDampingMatrix(double scale, SparseMatrix* m) const {
   double* v = m->valuePtr();
   const int nc = component_count();
   for (int c = 0; c < nc; ++c) {
@@ -878,7 +877,7 @@ void StaticProblem::AddDampingMatrix(double scale, SparseMatrix* m) const {
   }
 }
 
-void StaticProblem::SetActive(int element, bool active) {
+void ForceModel::SetActive(int element, bool active) {
   if (elements_[static_cast<std::size_t>(element)].active == active) return;
   AddElementGravity(element, -1.0);
   elements_[static_cast<std::size_t>(element)].active = active;
@@ -886,8 +885,8 @@ void StaticProblem::SetActive(int element, bool active) {
   if (!active) element_tension_[static_cast<std::size_t>(element)] = 0.0;
 }
 
-bool StaticProblem::AddDrag(double factor, double flow_factor, const Eigen::VectorXd& x,
-                            Eigen::VectorXd* r, std::string* why) {
+bool ForceModel::AddDrag(double factor, double flow_factor, const Eigen::VectorXd& x,
+                         Eigen::VectorXd* r, std::string* why) {
   const model::Model& m = *model_;
   const bool cached = flow_once_ && !flow_override_;
   Eigen::Vector3d v;
@@ -951,8 +950,8 @@ bool StaticProblem::AddDrag(double factor, double flow_factor, const Eigen::Vect
 // ---------------------------------------------------------------------------------------------
 // Elements
 
-bool StaticProblem::EvaluateElement(int e, const Eigen::VectorXd& x, ElementResult* out,
-                                    std::string* why, bool stiffness) {
+bool ForceModel::EvaluateElement(int e, const Eigen::VectorXd& x, ElementResult* out,
+                                 std::string* why, bool stiffness) {
   const ElementData& d = elements_[static_cast<std::size_t>(e)];
   const Eigen::Vector3d x1 = x.segment<3>(3 * d.a);
   const Eigen::Vector3d x2 = x.segment<3>(3 * d.b);
@@ -994,13 +993,13 @@ bool StaticProblem::EvaluateElement(int e, const Eigen::VectorXd& x, ElementResu
   return true;
 }
 
-bool StaticProblem::Residual(double load_factor, const Eigen::VectorXd& x, Eigen::VectorXd* r,
-                             std::string* why) {
+bool ForceModel::Residual(double load_factor, const Eigen::VectorXd& x, Eigen::VectorXd* r,
+                          std::string* why) {
   return Residual(FactorsAt(load_factor), x, r, why);
 }
 
-bool StaticProblem::Residual(const LoadFactors& f, const Eigen::VectorXd& x, Eigen::VectorXd* r,
-                             std::string* why) {
+bool ForceModel::Residual(const LoadFactors& f, const Eigen::VectorXd& x, Eigen::VectorXd* r,
+                          std::string* why) {
   const int nc = component_count();
   if (r->size() != nc) r->resize(nc);
   *r = f.gravity * gravity_load_;
@@ -1051,10 +1050,10 @@ bool StaticProblem::Residual(const LoadFactors& f, const Eigen::VectorXd& x, Eig
   return true;
 }
 
-SparseMatrix StaticProblem::MakeTangentMatrix() const { return *pattern_; }
+SparseMatrix ForceModel::MakeTangentMatrix() const { return *pattern_; }
 
-bool StaticProblem::Tangent(double /*load_factor*/, const Eigen::VectorXd& x,
-                            const TangentOptions& options, SparseMatrix* k, std::string* why) {
+bool ForceModel::Tangent(double /*load_factor*/, const Eigen::VectorXd& x,
+                         const TangentOptions& options, SparseMatrix* k, std::string* why) {
   double* v = k->valuePtr();
   const int nnz = static_cast<int>(k->nonZeros());
   std::fill(v, v + nnz, 0.0);
@@ -1127,7 +1126,7 @@ bool StaticProblem::Tangent(double /*load_factor*/, const Eigen::VectorXd& x,
   return true;
 }
 
-void StaticProblem::Tensions(const Eigen::VectorXd& x, Eigen::VectorXd* t) {
+void ForceModel::Tensions(const Eigen::VectorXd& x, Eigen::VectorXd* t) {
   if (t->size() != element_count()) t->resize(element_count());
   ElementResult er;
   for (int e = 0; e < element_count(); ++e) {
@@ -1139,7 +1138,7 @@ void StaticProblem::Tensions(const Eigen::VectorXd& x, Eigen::VectorXd* t) {
   }
 }
 
-double StaticProblem::MaxTension(const Eigen::VectorXd& x) {
+double ForceModel::MaxTension(const Eigen::VectorXd& x) {
   ElementResult er;
   double t = 0.0;
   for (int e = 0; e < element_count(); ++e) {
@@ -1151,13 +1150,13 @@ double StaticProblem::MaxTension(const Eigen::VectorXd& x) {
   return t;
 }
 
-double StaticProblem::LastMaxTension() const {
+double ForceModel::LastMaxTension() const {
   double t = 0.0;
   for (double v : element_tension_) t = std::max(t, v);
   return t;
 }
 
-std::vector<Reaction> StaticProblem::Reactions(const Eigen::VectorXd& r) const {
+std::vector<Reaction> ForceModel::Reactions(const Eigen::VectorXd& r) const {
   std::vector<Reaction> out;
   for (int n = 0; n < model_->node_count(); ++n) {
     bool any = false;
@@ -1178,7 +1177,7 @@ std::vector<Reaction> StaticProblem::Reactions(const Eigen::VectorXd& r) const {
 // ---------------------------------------------------------------------------------------------
 // Elastic seabed (our extension; see the header)
 
-void StaticProblem::SeabedAreas() {
+void ForceModel::SeabedAreas() {
   for (SeabedContact& sc : seabed_) sc.area = 0.0;
   for (const ElementData& d : elements_) {
     if (!d.active || !(d.l0 > 0.0)) continue;
@@ -1190,8 +1189,8 @@ void StaticProblem::SeabedAreas() {
   }
 }
 
-void StaticProblem::SeabedPressure(const SeabedContact& sc, const Eigen::VectorXd& x, double* p,
-                                   double* pressure) const {
+void ForceModel::SeabedPressure(const SeabedContact& sc, const Eigen::VectorXd& x, double* p,
+                                double* pressure) const {
   const model::Gravity& g = model_->flags.gravity;
   const model::LimitSet& ls = model_->limits[static_cast<std::size_t>(sc.limit_index)];
   *p = -g.sign * ls.coordinate - Height(sc.node, x);
@@ -1200,7 +1199,7 @@ void StaticProblem::SeabedPressure(const SeabedContact& sc, const Eigen::VectorX
   *pressure = ls.seabed_stiffness * *p + ls.seabed_damping * pdot;
 }
 
-void StaticProblem::AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r) {
+void ForceModel::AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r) {
   SeabedAreas();
   const model::Gravity& g = model_->flags.gravity;
   const int axis = g.axis;
@@ -1246,25 +1245,25 @@ void StaticProblem::AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r) {
 // ---------------------------------------------------------------------------------------------
 // Limits
 
-double StaticProblem::LimitHeight(const LimitPoint& lp) const {
+double ForceModel::LimitHeight(const LimitPoint& lp) const {
   const model::Gravity& g = model_->flags.gravity;
   return -g.sign * model_->limits[static_cast<std::size_t>(lp.limit_index)].coordinate;
 }
 
-double StaticProblem::Height(int node, const Eigen::VectorXd& x) const {
+double ForceModel::Height(int node, const Eigen::VectorXd& x) const {
   const model::Gravity& g = model_->flags.gravity;
   return -g.sign * x[3 * node + g.axis];
 }
 
-LimitChange StaticProblem::ImposeLimits(Eigen::VectorXd* x) {
+LimitChange ForceModel::ImposeLimits(Eigen::VectorXd* x) {
   return ImposeLimitsImpl(x, /*at_start=*/false);
 }
 
-LimitChange StaticProblem::ImposeLimitsAtOrBeyond(Eigen::VectorXd* x) {
+LimitChange ForceModel::ImposeLimitsAtOrBeyond(Eigen::VectorXd* x) {
   return ImposeLimitsImpl(x, /*at_start=*/true);
 }
 
-LimitChange StaticProblem::ImposeLimitsImpl(Eigen::VectorXd* x, bool at_start) {
+LimitChange ForceModel::ImposeLimitsImpl(Eigen::VectorXd* x, bool at_start) {
   LimitChange change;
   if (limits_.empty()) return change;
   const model::Gravity& g = model_->flags.gravity;
@@ -1302,7 +1301,7 @@ LimitChange StaticProblem::ImposeLimitsImpl(Eigen::VectorXd* x, bool at_start) {
   return change;
 }
 
-LimitChange StaticProblem::ReleaseLimits(const Eigen::VectorXd& r) {
+LimitChange ForceModel::ReleaseLimits(const Eigen::VectorXd& r) {
   LimitChange change;
   if (limits_.empty()) return change;
   const Eigen::Vector3d up = model_->flags.gravity.up();
@@ -1329,8 +1328,8 @@ LimitChange StaticProblem::ReleaseLimits(const Eigen::VectorXd& r) {
   return change;
 }
 
-double StaticProblem::LimitCrossingFraction(const Eigen::VectorXd& x0,
-                                            const Eigen::VectorXd& x1) const {
+double ForceModel::LimitCrossingFraction(const Eigen::VectorXd& x0,
+                                         const Eigen::VectorXd& x1) const {
   double alpha = 1.0;
   for (const LimitPoint& lp : limits_) {
     if (lp.imposed) continue;
@@ -1349,13 +1348,13 @@ double StaticProblem::LimitCrossingFraction(const Eigen::VectorXd& x0,
   return alpha;
 }
 
-void StaticProblem::SaveLimits() {
+void ForceModel::SaveLimits() {
   saved_fixity_ = fixity_;
   saved_imposed_.resize(limits_.size());
   for (std::size_t i = 0; i < limits_.size(); ++i) saved_imposed_[i] = limits_[i].imposed;
 }
 
-void StaticProblem::RestoreLimits() {
+void ForceModel::RestoreLimits() {
   if (saved_fixity_.size() != fixity_.size()) return;
   fixity_ = saved_fixity_;
   for (std::size_t i = 0; i < limits_.size() && i < saved_imposed_.size(); ++i) {
@@ -1364,13 +1363,13 @@ void StaticProblem::RestoreLimits() {
   RebuildDofs();
 }
 
-int StaticProblem::imposed_limit_count() const {
+int ForceModel::imposed_limit_count() const {
   int n = 0;
   for (const LimitPoint& lp : limits_) n += lp.imposed ? 1 : 0;
   return n;
 }
 
-model::State StaticProblem::MakeState(double load_factor, const Eigen::VectorXd& x) {
+model::State ForceModel::MakeState(double load_factor, const Eigen::VectorXd& x) {
   model::State s = start_;
   s.time = load_factor;
   s.positions = x;

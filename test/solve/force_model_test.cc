@@ -1,8 +1,8 @@
-// Tests of the static problem (include/seadyn/solve/static_problem.h): the load setup of DEAD
+// Tests of the static problem (include/seadyn/solve/force_model.h): the load setup of DEAD
 // and LIVE, the constraints, the DOF map, and the residual/tangent assembly (the tangent is
 // checked against central differences of the residual).
 
-#include "seadyn/solve/static_problem.h"
+#include "seadyn/solve/force_model.h"
 
 #include <gtest/gtest.h>
 
@@ -38,13 +38,13 @@ const char* const kSpatial =
     "DEAD\nLOAD,1,10,-20,5,2\nLOAD,2,-3,0,7,3\nLVAR,1,-1\n"
     "END\n";
 
-TEST(StaticProblemTest, TangentIsTheDerivativeOfTheResidual) {
+TEST(ForceModelTest, TangentIsTheDerivativeOfTheResidual) {
   auto c = Load(kSpatial);
   ASSERT_TRUE(c->built);
   Summary failure;
   StaticContext ctx;
-  std::optional<StaticProblem> p =
-      StaticProblem::Create(c->model(), c->sao(0), ctx, c->built->state, &failure);
+  std::optional<ForceModel> p =
+      ForceModel::Create(c->model(), c->sao(0), ctx, c->built->state, &failure);
   ASSERT_TRUE(p) << Join(failure.messages);
   const double lambda = 0.6;
   Eigen::VectorXd x = p->start_positions();
@@ -78,12 +78,12 @@ TEST(StaticProblemTest, TangentIsTheDerivativeOfTheResidual) {
   EXPECT_EQ(kd(0, 3), 0.0);
 }
 
-TEST(StaticProblemTest, ResidualIsLoadsPlusElementForces) {
+TEST(ForceModelTest, ResidualIsLoadsPlusElementForces) {
   auto c = Load(kSpatial);
   ASSERT_TRUE(c->built);
   Summary failure;
-  std::optional<StaticProblem> p =
-      StaticProblem::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
+  std::optional<ForceModel> p =
+      ForceModel::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
   ASSERT_TRUE(p) << Join(failure.messages);
   Eigen::VectorXd r0, r1;
   const Eigen::VectorXd& x = p->start_positions();
@@ -105,7 +105,7 @@ TEST(StaticProblemTest, ResidualIsLoadsPlusElementForces) {
   EXPECT_EQ(f.sets[2], 1.0);
 }
 
-TEST(StaticProblemTest, LiveHoldsGravityUnlessJdli) {
+TEST(ForceModelTest, LiveHoldsGravityUnlessJdli) {
   auto c = Load(
       "L;\nPROB\n2,1,-2\nMATE\n1,,0.1,0.5,1,W8,0,1000,1\n"
       "NODE\n1,,0,-10,0\n2,,0,0,0,1,1,1\nELEM\n1,1,2,,1,W8,1\n"
@@ -114,14 +114,14 @@ TEST(StaticProblemTest, LiveHoldsGravityUnlessJdli) {
   const double expected[] = {1.0, 0.3, 0.7};
   for (int i = 0; i < 3; ++i) {
     Summary failure;
-    std::optional<StaticProblem> p =
-        StaticProblem::Create(c->model(), c->sao(i), StaticContext{}, c->built->state, &failure);
+    std::optional<ForceModel> p =
+        ForceModel::Create(c->model(), c->sao(i), StaticContext{}, c->built->state, &failure);
     ASSERT_TRUE(p) << Join(failure.messages);
     EXPECT_EQ(p->FactorsAt(0.3).gravity, expected[i]) << i;
   }
 }
 
-TEST(StaticProblemTest, TangentDampingIsNodeIsotropic) {
+TEST(ForceModelTest, TangentDampingIsNodeIsotropic) {
   // A vertical element with no tension: only its Y (axial) stiffness; DMU adds DMU times that
   // to X, Y and Z of the free node (a pseudo-tension DMU EA in the lateral directions).
   auto c = Load(
@@ -129,8 +129,8 @@ TEST(StaticProblemTest, TangentDampingIsNodeIsotropic) {
       "NODE\n1,,0,-10,0\n2,,0,0,0,1,1,1\nELEM\n1,1,2,,1,W8,1\nDEAD\nEND\n");
   ASSERT_TRUE(c->built);
   Summary failure;
-  std::optional<StaticProblem> p =
-      StaticProblem::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
+  std::optional<ForceModel> p =
+      ForceModel::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
   ASSERT_TRUE(p);
   SparseMatrix k = p->MakeTangentMatrix();
   TangentOptions o;
@@ -146,7 +146,7 @@ TEST(StaticProblemTest, TangentDampingIsNodeIsotropic) {
   EXPECT_DOUBLE_EQ(k.coeff(3, 3), 1.0);  // node 2 is fixed: identity
 }
 
-TEST(StaticProblemTest, DummyTensionsStiffenTheGeometricTerm) {
+TEST(ForceModelTest, DummyTensionsStiffenTheGeometricTerm) {
   // ISIGO 1 with SIG = 50: unstretched, so T = 0, but the tangent's lateral stiffness uses
   // T_dummy / l = 5 when asked.
   auto c = Load(
@@ -154,8 +154,8 @@ TEST(StaticProblemTest, DummyTensionsStiffenTheGeometricTerm) {
       "NODE\n1,,0,-10,0\n2,,0,0,0,1,1,1\nELEM\n1,1,2,,1,W8,1,50\nDEAD\nEND\n");
   ASSERT_TRUE(c->built);
   Summary failure;
-  std::optional<StaticProblem> p =
-      StaticProblem::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
+  std::optional<ForceModel> p =
+      ForceModel::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
   ASSERT_TRUE(p);
   SparseMatrix k = p->MakeTangentMatrix();
   TangentOptions o;
@@ -166,7 +166,7 @@ TEST(StaticProblemTest, DummyTensionsStiffenTheGeometricTerm) {
   EXPECT_DOUBLE_EQ(k.coeff(1, 1), 100.0);
 }
 
-TEST(StaticProblemTest, FixFreeAndMoveDefineTheDofs) {
+TEST(ForceModelTest, FixFreeAndMoveDefineTheDofs) {
   auto c = Load(
       "F;\nPROB\n3,2,-2\nMATE\n1,,0.1,0.5,1,W8,0,1000,1\n"
       "NODE\n1,,0,0,0,1,1,1\n2,,5,0,0\n3,,10,0,0,1,1,1\n"
@@ -174,8 +174,8 @@ TEST(StaticProblemTest, FixFreeAndMoveDefineTheDofs) {
       "DEAD\nFIX,,21,23\nFREE,23,31\nMOVE,3,0,0,0,1,1,2.5\nEND\n");
   ASSERT_TRUE(c->built);
   Summary failure;
-  std::optional<StaticProblem> p =
-      StaticProblem::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
+  std::optional<ForceModel> p =
+      ForceModel::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
   ASSERT_TRUE(p) << Join(failure.messages);
   const DofMap& d = p->dofs();
   EXPECT_EQ(d.free_components(), (std::vector<int>{4, 5, 6}));
@@ -193,7 +193,7 @@ TEST(StaticProblemTest, FixFreeAndMoveDefineTheDofs) {
   EXPECT_EQ(s.fixity[7], model::Constraint::kFixed);  // restored after the MOVE
 }
 
-TEST(StaticProblemTest, RecordsReferringToMissingNodesAreErrors) {
+TEST(ForceModelTest, RecordsReferringToMissingNodesAreErrors) {
   auto c = Load(
       "F;\nPROB\n3,2,-2\nMATE\n1,,0.1,0.5,1,W8,0,1000,1\n"
       "NODE\n1,,0,0,0,1,1,1\n2,,5,0,0\n3,,10,0,0,1,1,1\n"
@@ -204,8 +204,8 @@ TEST(StaticProblemTest, RecordsReferringToMissingNodesAreErrors) {
   deck::Diagnostics diags("t.sdn");
   StaticContext ctx;
   ctx.diags = &diags;
-  std::optional<StaticProblem> p =
-      StaticProblem::Create(c->model(), c->sao(0), ctx, c->built->state, &failure);
+  std::optional<ForceModel> p =
+      ForceModel::Create(c->model(), c->sao(0), ctx, c->built->state, &failure);
   EXPECT_FALSE(p);
   EXPECT_EQ(failure.status, SolveStatus::kFailed);
   EXPECT_EQ(Join(failure.messages),
@@ -219,7 +219,7 @@ TEST(StaticProblemTest, RecordsReferringToMissingNodesAreErrors) {
   EXPECT_EQ(diags.all()[2].pos.line, 14);  // the LOAD record
 }
 
-TEST(StaticProblemTest, LimitsAtTheStartAreImposed) {
+TEST(ForceModelTest, LimitsAtTheStartAreImposed) {
   // Node 2 lies on the bottom (Y = -4, limit 1): held there (code 1) from the start; node 3 is
   // 0.05 above it, within TOLIM 0.1: also put on it.
   auto c = Load(
@@ -228,8 +228,8 @@ TEST(StaticProblemTest, LimitsAtTheStartAreImposed) {
       "ELEM\n1,1,2,,1,W8,1,10\n3,3,4,,1\nLLOC\n1,2,3\nDEAD\nEND\n");
   ASSERT_TRUE(c->built);
   Summary failure;
-  std::optional<StaticProblem> p =
-      StaticProblem::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
+  std::optional<ForceModel> p =
+      ForceModel::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
   ASSERT_TRUE(p) << Join(failure.messages);
   EXPECT_EQ(p->imposed_limit_count(), 2);
   EXPECT_FALSE(p->dofs().is_free(4));
@@ -249,7 +249,7 @@ TEST(StaticProblemTest, LimitsAtTheStartAreImposed) {
   EXPECT_DOUBLE_EQ(x[7], -4.0);
 }
 
-TEST(StaticProblemTest, DofMapNumbersFreeComponents) {
+TEST(ForceModelTest, DofMapNumbersFreeComponents) {
   const DofMap d(std::vector<bool>{false, true, true, false, true});
   EXPECT_EQ(d.component_count(), 5);
   EXPECT_EQ(d.free_count(), 3);
@@ -274,18 +274,18 @@ const char* const kDrag =
     "DYN\nTIME,0.1,10\nCURR,1,,1\nLOAD,2,0,0,-5,2\nLVAR,0,1\nMOVE,3,2,1,4\n"
     "END\n";
 
-std::optional<StaticProblem> Make(const Case& c, int sao, Summary* failure,
-                                  const model::State* start = nullptr) {
-  return StaticProblem::Create(c.model(), c.sao(sao), StaticContext{},
-                               start != nullptr ? *start : c.built->state, failure);
+std::optional<ForceModel> Make(const Case& c, int sao, Summary* failure,
+                               const model::State* start = nullptr) {
+  return ForceModel::Create(c.model(), c.sao(sao), StaticContext{},
+                            start != nullptr ? *start : c.built->state, failure);
 }
 
-TEST(StaticProblemTest, MovingNodesFeelTheRelativeFlow) {
+TEST(ForceModelTest, MovingNodesFeelTheRelativeFlow) {
   auto c = Load(kDrag);
   ASSERT_TRUE(c->built);
   Summary failure;
-  std::optional<StaticProblem> moving = Make(*c, 0, &failure);
-  std::optional<StaticProblem> still = Make(*c, 1, &failure);
+  std::optional<ForceModel> moving = Make(*c, 0, &failure);
+  std::optional<ForceModel> still = Make(*c, 1, &failure);
   ASSERT_TRUE(moving && still) << Join(failure.messages);
   const Eigen::VectorXd x = moving->start_positions();
   Eigen::VectorXd v(9);
@@ -303,11 +303,11 @@ TEST(StaticProblemTest, MovingNodesFeelTheRelativeFlow) {
   EXPECT_EQ(r_moving, r_rest);
 }
 
-TEST(StaticProblemTest, DragDampingIsTheDiagonalOfTheVelocityDerivative) {
+TEST(ForceModelTest, DragDampingIsTheDiagonalOfTheVelocityDerivative) {
   auto c = Load(kDrag);
   ASSERT_TRUE(c->built);
   Summary failure;
-  std::optional<StaticProblem> p = Make(*c, 0, &failure);
+  std::optional<ForceModel> p = Make(*c, 0, &failure);
   ASSERT_TRUE(p) << Join(failure.messages);
   const Eigen::VectorXd x = p->start_positions();
   Eigen::VectorXd v(9);
@@ -335,12 +335,12 @@ TEST(StaticProblemTest, DragDampingIsTheDiagonalOfTheVelocityDerivative) {
   }
 }
 
-TEST(StaticProblemTest, FlowOverrideActsAsAnEqualFlowField) {
+TEST(ForceModelTest, FlowOverrideActsAsAnEqualFlowField) {
   auto c = Load(kDrag);
   ASSERT_TRUE(c->built);
   Summary failure;
-  std::optional<StaticProblem> field = Make(*c, 0, &failure);
-  std::optional<StaticProblem> none = Make(*c, 2, &failure);
+  std::optional<ForceModel> field = Make(*c, 0, &failure);
+  std::optional<ForceModel> none = Make(*c, 2, &failure);
   ASSERT_TRUE(field && none) << Join(failure.messages);
   const Eigen::VectorXd x = field->start_positions();
   Eigen::VectorXd r_field, r_none, r_override;
@@ -355,13 +355,13 @@ TEST(StaticProblemTest, FlowOverrideActsAsAnEqualFlowField) {
   EXPECT_EQ(r_override, r_none);
 }
 
-TEST(StaticProblemTest, DynSaoGivesTimeFactorsAndPrescribedComponents) {
+TEST(ForceModelTest, DynSaoGivesTimeFactorsAndPrescribedComponents) {
   auto c = Load(kDrag);
   ASSERT_TRUE(c->built);
   Summary failure;
-  std::optional<StaticProblem> dyn = Make(*c, 3, &failure);
-  std::optional<StaticProblem> live = Make(*c, 0, &failure);
-  std::optional<StaticProblem> none = Make(*c, 2, &failure);
+  std::optional<ForceModel> dyn = Make(*c, 3, &failure);
+  std::optional<ForceModel> live = Make(*c, 0, &failure);
+  std::optional<ForceModel> none = Make(*c, 2, &failure);
   ASSERT_TRUE(dyn && live && none) << Join(failure.messages);
   EXPECT_TRUE(dyn->time_domain());
   EXPECT_FALSE(live->time_domain());
@@ -409,7 +409,7 @@ TEST(StaticProblemTest, DynSaoGivesTimeFactorsAndPrescribedComponents) {
   EXPECT_LT((r_dyn - r_double).norm(), 1e-12 * r_double.norm());
 }
 
-TEST(StaticProblemTest, TimeDomainSaoNamesMissingTimeFunctions) {
+TEST(ForceModelTest, TimeDomainSaoNamesMissingTimeFunctions) {
   auto c = Load(
       "T;\nPROB\n2,1,-3\nMATE\n1,,0.1,0.5,1,W8,0,1000,1\n"
       "NODE\n1,,0,0,-10\n2,,0,0,0,1,1,1\nELEM\n1,1,2,,1\n"
@@ -425,17 +425,17 @@ TEST(StaticProblemTest, TimeDomainSaoNamesMissingTimeFunctions) {
             "a TFUN record\n");
 }
 
-TEST(StaticProblemTest, PayoutChangesLengthsWithoutRebuilding) {
+TEST(ForceModelTest, PayoutChangesLengthsWithoutRebuilding) {
   auto c = Load(kDrag);
   ASSERT_TRUE(c->built);
   Summary failure;
-  std::optional<StaticProblem> p = Make(*c, 0, &failure);
+  std::optional<ForceModel> p = Make(*c, 0, &failure);
   ASSERT_TRUE(p) << Join(failure.messages);
   const Eigen::VectorXd x = p->start_positions();
   model::State shorter = c->built->state;
   shorter.unstretched_lengths[0] *= 0.99;
   shorter.active[1] = false;
-  std::optional<StaticProblem> q = Make(*c, 0, &failure, &shorter);
+  std::optional<ForceModel> q = Make(*c, 0, &failure, &shorter);
   ASSERT_TRUE(q) << Join(failure.messages);
   p->SetUnstretchedLength(0, shorter.unstretched_lengths[0]);
   p->SetActive(1, false);
@@ -453,7 +453,7 @@ TEST(StaticProblemTest, PayoutChangesLengthsWithoutRebuilding) {
   // Reactivated at its old length: as before.
   p->SetActive(1, true);
   p->SetUnstretchedLength(0, c->built->state.unstretched_lengths[0]);
-  std::optional<StaticProblem> orig = Make(*c, 0, &failure);
+  std::optional<ForceModel> orig = Make(*c, 0, &failure);
   ASSERT_TRUE(orig);
   ASSERT_TRUE(p->Residual(1.0, x, &rp));
   ASSERT_TRUE(orig->Residual(1.0, x, &rq));

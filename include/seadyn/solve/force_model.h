@@ -214,7 +214,7 @@ struct PrescribedComponent {
   double start = 0.0;  ///< the component's position in the start State (L)
 };
 
-class StaticProblem {
+class ForceModel {
  public:
   /// The problem of `sao` starting from `start`: DEAD or LIVE (statics), or the structure's
   /// force model for DYN, TSSS and MODE (their FIX/FREE/MOVE/LOAD/LVAR/CURR records; DYN and
@@ -226,13 +226,13 @@ class StaticProblem {
   /// the record and word as deck diagnostics do, e.g. "DEAD subanalysis, LOAD record 2, word 6
   /// (NBEG): node 105 is not defined (PROB declares 100 nodes)", and also go to
   /// context.diags when it is set. `model` and `sao` must outlive the problem.
-  static std::optional<StaticProblem> Create(const model::Model& model, const deck::Sao& sao,
-                                             const StaticContext& context,
-                                             const model::State& start, Summary* failure);
+  static std::optional<ForceModel> Create(const model::Model& model, const deck::Sao& sao,
+                                          const StaticContext& context, const model::State& start,
+                                          Summary* failure);
 
-  StaticProblem(StaticProblem&&) noexcept;
-  StaticProblem& operator=(StaticProblem&&) noexcept;
-  ~StaticProblem();
+  ForceModel(ForceModel&&) noexcept;
+  ForceModel& operator=(ForceModel&&) noexcept;
+  ~ForceModel();
 
   const model::Model& model() const { return *model_; }
   const deck::Sao& sao() const { return *sao_; }
@@ -444,7 +444,7 @@ class StaticProblem {
     std::array<int, 9> off{};
   };
 
-  StaticProblem();
+  ForceModel();
   bool Setup(const StaticContext& context, const model::State& start, Summary* failure);
   void BuildPattern();
   void RebuildDofs();
