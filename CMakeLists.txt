@@ -65,6 +65,10 @@ set(SEADYN_CORE_SOURCES
   src/model/model.cc
   src/model/builder.cc
   src/solve/force_model.cc
+  src/solve/force_model_assembly.cc
+  src/solve/force_model_drag.cc
+  src/solve/force_model_limits.cc
+  src/solve/force_model_setup.cc
   src/solve/sparse_solver.cc
   src/solve/static_solver.cc
   src/solve/viscous_relaxation.cc

@@ -1,4 +1,4 @@
-// Tests of the static problem (include/seadyn/solve/force_model.h): the load setup of DEAD
+// Tests of the force model (include/seadyn/solve/force_model.h): the load setup of DEAD
 // and LIVE, the constraints, the DOF map, and the residual/tangent assembly (the tangent is
 // checked against central differences of the residual).
 

@@ -1,81 +1,20 @@
 #pragma once
 /// \file
-/// The static problem of one DEAD or LIVE subanalysis: its load setup, its constraints (FIX,
-/// FREE, MOVE, limits), its degree-of-freedom map, and the assembly of the nodal residual and
-/// the sparse tangent stiffness (User's Manual sections 3, 6.10, 6.14 note 2/4, 7.1). It is
-/// also the structure's force model of DYN, TSSS and MODE: their loads at time t
-/// (TimeFactors: LVAR and CURR variation codes are TFUN numbers there), their MOVE components
-/// (prescribed(), set by the caller), drag from the flow relative to moving nodes
-/// (SetKinematics) or from an external flow (SetFlowOverride), the drag's velocity derivative
-/// (drag_damping) and payout's length changes (SetUnstretchedLength, SetActive).
+/// The structure's force model of one subanalysis (DEAD, LIVE, DYN, TSSS, MODE): the SAO's
+/// loads and constraints (FIX, FREE, MOVE, limits, the elastic seabed), the degree-of-freedom
+/// map, the nodal residual and the sparse tangent stiffness, the drag's velocity derivatives.
+/// The manual readings behind the load setup and the constraints are in doc/readings.md.
 ///
-/// Conventions (issue 3 architecture):
+/// Conventions:
 ///  - Component c = 3·i + j (0-based node index i, direction j = 0 X, 1 Y, 2 Z) indexes every
-///    full vector (size 3·NN): positions x, residuals r. The manual's row number of section
-///    10.3 is c + 1 = 3(I − 1) + J.
-///  - The residual is R(λ, x) = external loads at load factor λ + Σ element end forces (forces
-///    ON the nodes). Equilibrium is R = 0 on the free components. At a constrained component
-///    R is what the constraint must balance: the reaction (the force the constraint applies to
-///    the structure) is −R, so loads + element forces + reactions sum to zero.
-///  - The tangent K = −∂R/∂x is assembled over all 3·NN components in one fixed sparsity
-///    pattern (lower triangle stored, for SimplicialLDLT<Lower>); the rows and columns of the
-///    constrained components are replaced by the identity, so that a change of the active set
-///    (a limit imposed or released) never changes the pattern: K is analysed once per SAO.
-///    Solving K δ = r with r zero at the constrained components gives δ = 0 there.
-///
-/// Load setup (what the SAO says, manual 7.1):
-///  - Gravity/buoyancy (element weights lumped half to each end node, body weights/buoyancy
-///    at their nodes, in the fluid of the element's medium or at the body's node): factor λ
-///    in DEAD (variation +1, 7.1.8 note 2); in LIVE LVAR JDLI: 0 (default) held at 1, +1 λ,
-///    −1 1 − λ.
-///  - Point loads of LOAD in three sets, each with its LVAR code ILF: +1 factor λ, 0 held at
-///    1 (default), −1 factor 1 − λ. Within a set a later LOAD record for the same node
-///    replaces the earlier one (7.1.7 note 2: loads are "placed" in the array FP); the sets add.
-///  - CURR (LIVE only: the reader refuses it in DEAD): the FLOW field NFLUID scaled by
-///    CURMUL; the drag on the elements and bodies from the fluid velocity relative to the
-///    nodes (at rest in statics). The LIVE variation NFLVRY multiplies the fluid loads, not
-///    the velocity (7.1.1 note 1): +1 factor λ, 0 held at 1, −1 factor 1 − λ. NFLUID < 0: the
-///    field is evaluated once, at the start positions (note 2). Flow fields are evaluated at
-///    the SetKinematics time: 0 in statics (a user CURU field's T is 0), t in DYN and TSSS,
-///    where CURR's TFUN multiplies the flow velocity (note 1; LoadFactors::flow). The drag's
-///    derivative is not in the tangent: it is not symmetric (the loads push both ends of an element
-///    the same way), and its symmetric part makes K indefinite; MNR converges without it (towed
-///    body of 8.1: the eigenvalues of K⁻¹J lie in (1, 1.27), J the exact Jacobian).
-///  - A body's weight/buoyancy is taken in the fluid at its node's start-of-SAO position.
-///  - Catenary elements (KOMP −1) carry their own weight (line_element.h) and get no drag
-///    ("current loads are neglected", section 3).
-///
-/// Constraints:
-///  - State::fixity at the start, then every FIX and FREE record of the SAO in deck order. The
-///    result persists after the SAO (MakeState).
-///  - MOVE components with motion code 1 are prescribed: x_c(λ) = x_c(start of SAO) + f(λ)·AMP,
-///    f = λ for MVC +1, 1 for MVC 0 (held deflected from the first step). They supersede the
-///    constraint code during the SAO; the code is restored at its end (7.1.9 note 6).
-///  - Limits (LIMI with LLOC, BLOC word 5, LINE LIMCAT): a surface limit (JANCR 0) or a
-///    bottom limit (JANCR 1) acts on the vertical component, JANCR 3 holds all three
-///    components while imposed. Only components with code 0 or 1 are affected (6.14 note 4).
-///    A limit is imposed when the node is found beyond its limit by more than TOLIM (it is
-///    put on the limit, its components get code 1) or, at the start, when it lies within
-///    TOLIM of it or beyond (a component with code 1 at the limit also counts as imposed). It
-///    is released (code 0) when the net vertical force on the node, R's vertical part, pulls
-///    it off the limit: up for a bottom limit, down for a surface limit (release factor 1.0 in
-///    statics, 6.10 note 3). The solvers run this as an active-set loop.
-///  - An elastic seabed (LIMI KBOT > 0, our extension; model::LimitSet) is not a constraint:
-///    a node below it by p > 0 gets the force N·up, N = max(0, KBOT·p + CBOT·dp/dt)·a, a its
-///    contact area (Σ over its active elements of DIAM·l0/2, from the current unstretched
-///    lengths), and with FRIC μ > 0 the friction −μ·N_b·min(|u|/VFRIC, 1)·u/|u| (N_b = KBOT·p·a,
-///    the spring's bearing force: the dashpot's share is left out) from its velocity u along the
-///    seabed (SetKinematics; none at rest, so none in statics). The tangent gets KBOT·a on the
-///    vertical diagonal of every free node on or below the seabed, drag_damping() the velocity
-///    derivatives (CBOT·a vertically, the friction's diagonal horizontally). At a constrained
-///    component the force is part of what the reaction balances, as any load.
-///
-/// Not supported in this version (a failed Summary naming the record; the session checks too):
-/// slave nodes and rigid bodies (ships, mooring buoys), SURF, WIND, STEP heading changes
-/// (HEDINC/HEDEND), strum strings (STRU) with CEPS ≠ 0 in LIVE.
-///
-/// Allocation: Create allocates everything; Residual, Tangent and the limit functions do not
-/// allocate (scratch is preallocated members; hence they are non-const).
+///    full vector (size 3·NN): positions x, residuals r.
+///  - The residual R(λ, x) is the external loads at load factor λ plus the element end forces
+///    (forces ON the nodes). Equilibrium is R = 0 on the free components; at a constrained
+///    component the reaction (the force the constraint applies) is −R.
+///  - The tangent K = −∂R/∂x has one fixed sparsity pattern over all 3·NN components (lower
+///    triangle, for SimplicialLDLT<Lower>); the rows and columns of the constrained components
+///    are the identity, so a change of the active set never changes the pattern.
+///  - Create allocates; Residual, Tangent and the limit functions do not.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -117,11 +56,10 @@ struct StaticContext {
   /// drag model or the CURR flow field is a user field; null: the model's own
   /// (model::Model::user_models). Must outlive the problem.
   const physics::UserModels* user_models = nullptr;
-  /// DEAD, LIVE: the load factor λ0 in [0, 1) from which a continued SAO resumes (REST of a
-  /// static SAO whose restart record has state.time = λ0): the start State is the state at λ0,
-  /// the load steps are those after λ0 (λ0 + 1/JSTEPR, ...), the first step's dummy tensions and
-  /// NSTUP substeps are not used again when λ0 > 0, and a MOVE component's start-of-SAO value is
-  /// its start position minus f(λ0)·AMP. 0: a fresh SAO. Ignored by DYN, TSSS and MODE.
+  /// DEAD, LIVE: the load factor λ0 in [0, 1) from which a continued SAO resumes (REST; the
+  /// start State is the state at λ0, the load steps follow λ0, and a MOVE component's
+  /// start-of-SAO value is its start position minus f(λ0)·AMP). 0: a fresh SAO. Ignored by
+  /// DYN, TSSS and MODE.
   double start_load_factor = 0.0;
   /// TSSS (solve/tsss.h): the start State is a restart point of the same TSSS run; the run
   /// resumes at its state.time instead of TIME word 4. Ignored by the static methods.
@@ -154,23 +92,15 @@ class DofMap {
 /// The tangent's options.
 struct TangentOptions {
   /// Geometric stiffness of each straight element with max(T, T_dummy) instead of T, T_dummy
-  /// the larger of the element's tension in the start State (ISIGO 1: SIG/TENS in the first
-  /// SAO; the previous SAO's tensions after that) and its ISIGO 1/2 dummy tension SIG/TENS
-  /// (model::Element::dummy_tension; ISIGO 2 computes its start tension from DSO). Section 3:
-  /// artificial tensions make a predictor for an initially unstable (unstressed)
-  /// configuration. MNR uses it for every tangent of the first load step (its NSTUP substeps
-  /// included), SLI and RFB for every step (they never iterate to equilibrium).
+  /// the larger of its start-State tension and its ISIGO 1/2 dummy tension SIG/TENS
+  /// (model::Element::dummy_tension): a predictor for an unstressed start (section 3). MNR
+  /// uses it in the first load step, SLI and RFB in every step.
   bool dummy_tensions = false;
-  /// Numerical damping DMU (SOLU word 3): K + DMU·D, D diagonal with, on each of a node's three
-  /// components, the largest of the node's three diagonal terms of the assembled element
-  /// stiffness (constrained components included, before their rows become the identity; the
-  /// free components get the term). Node-isotropic so that a
-  /// line lying along an axis with no tension (no lateral stiffness) gets the lateral stiffness
-  /// DMU·EA/l, a pseudo-tension DMU·EA (section 3: "a pseudo-tension generator called numerical
-  /// damping"). 0 = none.
+  /// Numerical damping DMU (SOLU word 3): K + DMU·D, D diagonal with, on each of a node's
+  /// three free components, the largest of the node's three diagonal terms of the assembled
+  /// element stiffness (a pseudo-tension DMU·EA, section 3). 0 = none.
   double damping = 0.0;
 };
-
 /// A reaction: the force the constraints apply to the structure at a node (F). Components of
 /// the node that are free are zero.
 struct Reaction {
@@ -214,18 +144,21 @@ struct PrescribedComponent {
   double start = 0.0;  ///< the component's position in the start State (L)
 };
 
+/// The force model: created once per subanalysis (or rebuilt after a topology change), then
+/// evaluated at many states. Non-const evaluation because its scratch is preallocated.
 class ForceModel {
  public:
-  /// The problem of `sao` starting from `start`: DEAD or LIVE (statics), or the structure's
-  /// force model for DYN, TSSS and MODE (their FIX/FREE/MOVE/LOAD/LVAR/CURR records; DYN and
-  /// TSSS read LVAR ILF, CURR NFLVRY and MOVE MVC as TFUN numbers, accept motion codes 2 and
-  /// 3, hold gravity at 1, and every TFUN named must exist and be evaluable). Returns nullopt and
-  /// fills `failure` (status failed, every message) when the SAO cannot be run: an unsupported
-  /// feature ("... not supported yet"), a record that refers to something the model does not
-  /// have, a start state of the wrong size, a non-finite start position. Those messages name
-  /// the record and word as deck diagnostics do, e.g. "DEAD subanalysis, LOAD record 2, word 6
+  /// The model of `sao` starting from `start`: DEAD or LIVE (statics), DYN, TSSS or MODE
+  /// (their FIX/FREE/MOVE/LOAD/LVAR/CURR records; DYN and TSSS read LVAR ILF, CURR NFLVRY and
+  /// MOVE MVC as TFUN numbers, accept motion codes 2 and 3 and hold gravity at 1). Returns
+  /// nullopt and fills `failure` (status failed, every message) when the SAO cannot be run:
+  /// an unsupported feature (slave nodes and rigid bodies, SURF, WIND, STEP heading changes,
+  /// STRU with CEPS ≠ 0 outside DEAD and MODE: "... not supported yet"), a record that refers
+  /// to something the model does not have, a TFUN that is missing or cannot be evaluated, a
+  /// start state of the wrong size, a non-finite start position. The messages name the
+  /// record and word as deck diagnostics do, e.g. "DEAD subanalysis, LOAD record 2, word 6
   /// (NBEG): node 105 is not defined (PROB declares 100 nodes)", and also go to
-  /// context.diags when it is set. `model` and `sao` must outlive the problem.
+  /// context.diags when it is set. `model` and `sao` must outlive the force model.
   static std::optional<ForceModel> Create(const model::Model& model, const deck::Sao& sao,
                                           const StaticContext& context, const model::State& start,
                                           Summary* failure);
@@ -240,31 +173,33 @@ class ForceModel {
   double start_load_factor() const { return start_load_factor_; }
   /// The start State as given (its tensions are the dummy tensions of TangentOptions).
   const model::State& start_state() const { return start_; }
-  /// The start positions with the SAO's initial limit snapping applied (nodes found beyond a
-  /// limit at the start are put on it) and the prescribed components at load factor 0.
+  /// The start positions (L) with the prescribed components at the start load factor and the
+  /// nodes found at or beyond a limit put on it.
   const Eigen::VectorXd& start_positions() const { return start_positions_; }
   int component_count() const { return 3 * model_->node_count(); }
   int element_count() const { return model_->element_count(); }
 
   /// The current free components (changes when a limit is imposed or released).
-  const DofMap& dofs() const { return dofs_; }
-  /// The current constraint code of every component, with the limit changes made so far
-  /// (prescribed components keep their code here; see is_prescribed).
-  const std::vector<model::Constraint>& fixity() const { return fixity_; }
+  const DofMap& dofs() const { return constraints_.dofs; }
+  /// The current constraint code of every component: the start State's, then FIX and FREE in
+  /// deck order, then the limit changes made so far (prescribed components keep their code
+  /// here; see is_prescribed). It persists after the SAO (MakeState).
+  const std::vector<model::Constraint>& fixity() const { return constraints_.fixity; }
   /// Component c is prescribed by a MOVE record in this SAO.
-  bool is_prescribed(int component) const { return prescribed_index_[component] >= 0; }
+  bool is_prescribed(int component) const { return constraints_.prescribed_index[component] >= 0; }
   /// Every MOVE component of the SAO (a later MOVE of the same component replaces the
   /// earlier one), in the order first given. Their components are constrained (not in dofs()).
-  const std::vector<PrescribedComponent>& prescribed() const { return prescribed_; }
+  const std::vector<PrescribedComponent>& prescribed() const { return constraints_.prescribed; }
   /// Index into prescribed() of component c's MOVE, or −1.
-  int prescribed_index(int component) const { return prescribed_index_[component]; }
+  int prescribed_index(int component) const { return constraints_.prescribed_index[component]; }
   /// True for DYN and TSSS (variation codes are TFUN numbers; see TimeFactors).
   bool time_domain() const { return time_domain_; }
   /// True when the SAO has loads that vary with λ or MOVE components (false: a LIVE with every
   /// load held and nothing moved, so reducing the step size cannot help).
-  bool has_incremental_loading() const { return incremental_; }
+  bool has_incremental_loading() const { return loads_.incremental; }
 
-  /// The factors of the load groups at λ (see the file comment).
+  /// The factors of the load groups at λ: gravity λ in DEAD, in LIVE by LVAR JDLI; each LOAD
+  /// set by its LVAR ILF and the fluid loads by CURR NFLVRY (+1 λ, 0 held at 1, −1 1 − λ).
   LoadFactors FactorsAt(double load_factor) const;
 
   /// DYN, TSSS: the factors at time t (T): gravity 1, each LOAD set its LVAR TFUN F(t) (1 when
@@ -295,9 +230,9 @@ class ForceModel {
   /// −∂(drag force on the node)/∂(node velocity) per component (3NN, F·T/L): the diagonal of
   /// the drag's velocity Jacobian, from the last Residual (zero where no drag acts, and zero
   /// before any Residual). An element contributes (factor/4)·diag(∂F/∂V) to each end node (F
-  /// its drag, V = U − (v_a + v_b)/2), a body factor·diag(∂F/∂V). For Newmark's effective
-  /// tangent (DYN) and MODE.
-  const Eigen::VectorXd& drag_damping() const { return drag_damping_; }
+  /// its drag, V = U − (v_a + v_b)/2), a body factor·diag(∂F/∂V), the elastic seabed CBOT·a
+  /// vertically and its friction's diagonal horizontally. For DYN and MODE.
+  const Eigen::VectorXd& drag_damping() const { return damping_.diagonal; }
   /// Adds `scale` times the damping matrix C = −∂(forces)/∂(node velocities) of the last
   /// Residual to `m` (a matrix of MakeTangentMatrix's pattern), at the entries whose two
   /// components are free (the constrained rows keep their identity): each element's drag block
@@ -308,7 +243,7 @@ class ForceModel {
 
   /// Payout without rebuilding: the unstretched length l0 (L, > 0) of element `element`
   /// (0-based), in the residual, tangent and gravity loads (weight w·l0) from now on.
-  /// MakeState reports it. A topology change (mitosis) rebuilds the problem instead.
+  /// MakeState reports it. A topology change (mitosis) rebuilds the force model instead.
   void SetUnstretchedLength(int element, double l0);
   /// Activates or deactivates element `element` (0-based): an inactive element has no force,
   /// stiffness, weight or drag. MakeState reports it.
@@ -330,9 +265,10 @@ class ForceModel {
   /// the SetKinematics velocities and time. As the λ form otherwise. No allocation.
   bool Residual(const LoadFactors& factors, const Eigen::VectorXd& x, Eigen::VectorXd* r,
                 std::string* why = nullptr);
-  /// R(λ, x) at every component (size 3·NN, see the file comment). Returns false with
-  /// `*why` set when something non-finite came out (R is then zeroed) or a catenary element
-  /// failed (its message, e.g. "CATENARY ELEMENT 12 FAILED: ..."). No allocation.
+  /// R(λ, x) at every component (size 3·NN, F): gravity and buoyancy, the LOAD sets, the
+  /// drag, the elastic seabed and the element end forces. Returns false with `*why` set when
+  /// something non-finite came out (R is then zeroed) or a catenary element failed (its
+  /// message, e.g. "CATENARY ELEMENT 12 FAILED: ..."). No allocation.
   bool Residual(double load_factor, const Eigen::VectorXd& x, Eigen::VectorXd* r,
                 std::string* why = nullptr);
 
@@ -343,10 +279,10 @@ class ForceModel {
   /// constrained rows and columns set to the identity, in place (no allocation). The element
   /// blocks: straight elements (dT/dl) n nᵀ + (T'/l)(I − n nᵀ), T' the tension or, with
   /// options.dummy_tensions, max(T, T_dummy); a tension-only element exactly at its
-  /// unstretched length (−1e-9 ≤ ε ≤ 0) gets the axial stiffness of its law at ε = 0+ (section
-  /// 2: the stiffness is zero only when the element is shortened beyond its unstretched
-  /// length); catenary elements their symmetric k. Returns false with `*why` when a value
-  /// is not finite.
+  /// unstretched length (−1e-9 ≤ ε ≤ 0) gets the axial stiffness of its law at ε = 0+;
+  /// catenary elements their symmetric k; the elastic seabed KBOT·a on the vertical diagonal
+  /// of a free node on or below it. The drag's derivative is not in K (MNR converges without
+  /// it). Returns false with `*why` when a value is not finite.
   bool Tangent(double load_factor, const Eigen::VectorXd& x, const TangentOptions& options,
                SparseMatrix* k, std::string* why = nullptr);
 
@@ -379,7 +315,7 @@ class ForceModel {
   /// Number of limit locations with an imposed limit.
   int imposed_limit_count() const;
 
-  /// The State at (λ, x): positions x, zero velocities, the start's unstretched lengths and
+  /// The State at (λ, x): positions x, zero velocities, the current unstretched lengths and
   /// active flags, the tensions at x, time = λ, and the fixity as it persists after the SAO
   /// (FIX/FREE applied, limit changes kept, MOVE components restored to their codes before
   /// the SAO).
@@ -389,24 +325,78 @@ class ForceModel {
   const std::string& label() const { return label_; }
   /// The largest |component| of the gravity and point loads at full factor (F): the RNORM
   /// fallback scale when no element is in tension.
-  double load_scale() const { return load_scale_; }
+  double load_scale() const { return loads_.scale; }
   /// The largest element tension of the last Residual call (F), 0 when none is positive.
   double LastMaxTension() const;
   /// The tensions of the last Residual call (F, NE entries).
-  const std::vector<double>& last_tensions() const { return element_tension_; }
+  const std::vector<double>& last_tensions() const { return assembly_.element_tension; }
 
  private:
+  class SetupErrors;     // force_model_setup.cc
+  struct ElementResult;  // force_model_assembly.cc
+
   struct PointLoad {
     int component = 0;
     int set = 0;  // 0-based load set
     double value = 0.0;
   };
-  using Prescribed = PrescribedComponent;
+  /// The SAO's loads at full factor and how each group varies.
+  struct Loads {
+    Eigen::VectorXd gravity;  // 3NN: straight element and body weights/buoyancy
+    std::vector<PointLoad> points;
+    deck::Ramp gravity_ramp = deck::Ramp::kUp;
+    std::array<deck::Ramp, 3> set_ramps{deck::Ramp::kHold, deck::Ramp::kHold, deck::Ramp::kHold};
+    deck::Ramp fluid_ramp = deck::Ramp::kHold;
+    std::array<int, 3> set_tfun{-1, -1, -1};  // DYN/TSSS: LVAR ILF TFUN indices
+    int flow_tfun = -1;                       // DYN/TSSS: CURR NFLVRY TFUN index
+    double scale = 0.0;                       // load_scale()
+    bool incremental = false;                 // has_incremental_loading()
+  };
+  /// The fluid's velocity (CURR field or override) and the drag models.
+  struct Flow {
+    int index = -1;  // into model.flows; -1 no flow (or no fluid)
+    double scale = 1.0;
+    bool once = false;  // NFLUID < 0: evaluated once, at the start (cached_*)
+    const physics::UserModels* user_models = nullptr;
+    std::unique_ptr<physics::UserModelEvaluator> user;
+    std::unique_ptr<physics::DragCoefficientModel> drag_model;
+    std::vector<std::array<int, 2>> body_axes;  // per body location: cylinder axis elements
+    Eigen::VectorXd cached_element;             // 3NE: flow at element midpoints
+    Eigen::VectorXd cached_node;                // 3NN: flow at nodes
+    std::function<Eigen::Vector3d(const Eigen::Vector3d&, double)> override_field;
+  };
+  /// SetKinematics.
+  struct Kinematics {
+    Eigen::VectorXd velocities;  // 3NN (empty: at rest)
+    bool moving = false;
+    double time = 0.0;
+  };
   struct LimitPoint {
     int node = 0;         // 0-based
     int limit_index = 0;  // into model.limits
     bool imposed = false;
     std::array<bool, 3> controls{false, false, false};  // components this limit may hold
+  };
+  /// FIX/FREE, MOVE and the rigid limits: what is free.
+  struct Constraints {
+    std::vector<model::Constraint> fixity;  // 3NN: FIX/FREE applied, limit changes
+    std::vector<PrescribedComponent> prescribed;
+    std::vector<int> prescribed_index;  // 3NN: index into prescribed, or -1
+    std::vector<LimitPoint> limits;
+    DofMap dofs;
+    std::vector<bool> free;  // 3NN: dofs as flags
+    std::vector<model::Constraint> saved_fixity;
+    std::vector<bool> saved_imposed;
+  };
+  struct SeabedContact {
+    int node = 0;         // 0-based
+    int limit_index = 0;  // into model.limits (an elastic() set)
+    double area = 0.0;    // contact area a (L²), from the last Residual
+  };
+  /// The elastic seabed's contact nodes.
+  struct Seabed {
+    std::vector<SeabedContact> contacts;
+    std::vector<int> of_node;  // NN: index into contacts, −1 none
   };
   struct ElementData {
     int a = 0;  // 0-based nodes
@@ -417,23 +407,29 @@ class ForceModel {
     model::ElementKind kind = model::ElementKind::kTensionOnly;
     physics::Compression compression = physics::Compression::kTensionOnly;
     double weight = 0.0;  // catenary: weight per unstretched length in its medium (F/L)
-    // Drag constants (the model is fixed for the problem's life): the element's fluid,
+    // Drag constants (the model is fixed for the force model's life): the element's fluid,
     // its material's DIAM and IDRG.
     physics::FluidState fluid;
     double diameter = 0.0;
     int drag_code = 0;
+    double dummy_tension = 0.0;  // TangentOptions::dummy_tensions (F)
+    double catenary_h = 0.0;     // warm start of the catenary iteration
+    double catenary_v = 0.0;
   };
-  struct ElementResult {
-    Eigen::Vector3d f1 = Eigen::Vector3d::Zero();
-    Eigen::Vector3d f2 = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d direction = Eigen::Vector3d::Zero();
-    double tension = 0.0;
-    double length = 0.0;
-    double strain = 0.0;
-    bool straight = true;
-    bool slack = false;
-    bool degenerate = false;
+  /// The line drag of an element at the last Residual, for DragStiffnessProduct and
+  /// AddDampingMatrix (which compute their derivatives from it on demand).
+  struct ElementDrag {
+    bool valid = false;
+    double factor = 0.0;
+    Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // relative (fluid − element)
+    physics::DragCoefficients coefficients;
+  };
+  /// The velocity derivatives of the last Residual.
+  struct Damping {
+    Eigen::VectorXd diagonal;           // 3NN: drag_damping()
+    Eigen::VectorXd node;               // 3NN: the bodies' and the seabed's share
+    std::vector<ElementDrag> elements;  // NE (empty without a fluid)
   };
   /// Where an element's 3x3 blocks go in the CSC value array: the lower triangles of its two
   /// node blocks ((i, j), j <= i, row by row) and the full block (rows of the higher-indexed
@@ -443,108 +439,100 @@ class ForceModel {
     std::array<int, 6> db{};
     std::array<int, 9> off{};
   };
+  /// The tangent's pattern and the residual's and tangent's scratch.
+  struct Assembly {
+    // Held by pointer: Eigen 3.4.0's SparseMatrix has no move constructor, so a member would
+    // be deep-copied every time the force model is moved (Create's optional).
+    std::unique_ptr<SparseMatrix> pattern;
+    std::vector<int> diagonal_slot;  // 3NN
+    std::vector<ElementSlots> element_slots;
+    std::vector<double> element_tension;  // NE: tensions of the last Residual
+    Eigen::VectorXd node_force_scale;     // NN: Σ|element end forces| of the last Residual
+    Eigen::VectorXd damping_scratch;      // 3NN
+  };
 
   ForceModel();
+
+  // Setup from the SAO (force_model_setup.cc; Setup calls the steps in this order).
   bool Setup(const StaticContext& context, const model::State& start, Summary* failure);
-  void BuildPattern();
-  void RebuildDofs();
-  bool EvaluateFlows(const Eigen::VectorXd& x, std::string* why);
-  bool AddDrag(double factor, double flow_factor, const Eigen::VectorXd& x, Eigen::VectorXd* r,
-               std::string* why);
-  bool FlowAt(const Eigen::Vector3d& p, double flow_factor, Eigen::Vector3d* v, std::string* why);
-  bool EvaluateTfun(int index, double time, physics::TimeFunctionValue* out, std::string* why);
+  bool CheckSubanalysis(bool is_static, const model::State& start, SetupErrors* errors);
+  void CheckNotSupported(SetupErrors* errors);
+  void SetupFixity(SetupErrors* errors);
+  void SetupMoves(bool is_static, const model::State& start, SetupErrors* errors,
+                  bool* needs_user_tfun);
+  void SetupPointLoads(SetupErrors* errors);
+  void SetupLoadVariation(SetupErrors* errors, bool* needs_user_tfun);
+  void SetupFlow(SetupErrors* errors, bool* needs_user_tfun);
+  void SetupDragModels(bool needs_user_tfun, SetupErrors* errors);
+  bool SetupFlowOnce(SetupErrors* errors);
+  bool CheckSeabedAreas(SetupErrors* errors);
+  int CheckTfun(int number, const deck::RawRecord& raw, const std::string& label, int word,
+                const char* name, SetupErrors* errors, bool* needs_user) const;
+
+  // Loads, constraints and payout changes (force_model.cc).
+  void SetupGravity(const model::State& start);
   void AddElementGravity(int e, double sign);
+  void RebuildDofs();
+  bool EvaluateTfun(int index, double time, physics::TimeFunctionValue* out, std::string* why);
+  /// "node N, direction X" for component c (messages).
+  static std::string ComponentName(int c);
+
+  // Element data, pattern, residual and tangent (force_model_assembly.cc).
+  void SetupElements(const model::State& start);
+  void SetupAssembly();
+  void BuildPattern();
   /// `stiffness` false: the straight element's k is not formed (residual, tensions).
   bool EvaluateElement(int e, const Eigen::VectorXd& x, ElementResult* out, std::string* why,
                        bool stiffness = true);
+  bool AddElementForces(const Eigen::VectorXd& x, Eigen::VectorXd* r, std::string* why);
+  bool AddElementStiffness(const Eigen::VectorXd& x, const TangentOptions& options, double* v,
+                           std::string* why);
+  void AddNumericalDamping(double damping, double* v) const;
+  /// Adds a symmetric 3×3 `block` of element e to the matrix values `v` (the tangent's
+  /// pattern) at its free components: to both end nodes' diagonal blocks, and off_sign·block
+  /// to the off-diagonal node block.
+  void ScatterElementBlock(int e, const Eigen::Matrix3d& block, double off_sign, double* v) const;
+
+  // Flow and drag (force_model_drag.cc).
+  bool EvaluateFlows(const Eigen::VectorXd& x, std::string* why);
+  bool FlowAt(const Eigen::Vector3d& p, double flow_factor, Eigen::Vector3d* v, std::string* why);
+  bool AddDrag(double factor, double flow_factor, const Eigen::VectorXd& x, Eigen::VectorXd* r,
+               std::string* why);
+  bool AddLineDrag(double factor, double flow_factor, const Eigen::VectorXd& x, Eigen::VectorXd* r,
+                   std::string* why);
+  bool AddBodyDrag(double factor, double flow_factor, const Eigen::VectorXd& x, Eigen::VectorXd* r,
+                   std::string* why);
+
+  // Limits and the elastic seabed (force_model_limits.cc).
+  void SetupLimits();
   LimitChange ImposeLimitsImpl(Eigen::VectorXd* x, bool at_start);
   double LimitHeight(const LimitPoint& lp) const;
   double Height(int node, const Eigen::VectorXd& x) const;
+  void SeabedAreas();
+  void AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r);
+  void AddSeabedFriction(const SeabedContact& sc, double penetration, Eigen::VectorXd* r);
+  void AddSeabedStiffness(const Eigen::VectorXd& x, double* v) const;
+  /// The contact state of sc at x: penetration p (L, > 0 below), and the normal pressure per
+  /// area KBOT·p + CBOT·dp/dt (before the clip at 0).
+  void SeabedPressure(const SeabedContact& sc, const Eigen::VectorXd& x, double* p,
+                      double* pressure) const;
 
   const model::Model* model_ = nullptr;
   const deck::Sao* sao_ = nullptr;
   model::State start_;
   Eigen::VectorXd start_positions_;
   std::string label_;
-
-  // Load setup.
-  Eigen::VectorXd gravity_load_;  // 3NN: straight element and body weights/buoyancy
-  std::vector<PointLoad> point_loads_;
-  deck::Ramp gravity_ramp_ = deck::Ramp::kUp;
-  std::array<deck::Ramp, 3> set_ramps_{deck::Ramp::kHold, deck::Ramp::kHold, deck::Ramp::kHold};
-  deck::Ramp fluid_ramp_ = deck::Ramp::kHold;
-  int flow_index_ = -1;  // into model.flows; -1 no flow (or no fluid)
-  double flow_scale_ = 1.0;
-  bool flow_once_ = false;
-  const physics::UserModels* user_models_ = nullptr;
-  std::unique_ptr<physics::UserModelEvaluator> user_;
-  std::unique_ptr<physics::DragCoefficientModel> drag_model_;
-  std::vector<std::array<int, 2>> body_axes_;  // per body location: cylinder axis elements
-  Eigen::VectorXd cached_element_flow_;        // 3NE: flow at element midpoints (flow_once_)
-  Eigen::VectorXd cached_node_flow_;           // 3NN: flow at nodes (flow_once_)
-  double load_scale_ = 0.0;
-  bool incremental_ = false;
   bool time_domain_ = false;
   double start_load_factor_ = 0.0;
-  std::array<int, 3> set_tfun_{-1, -1, -1};  // DYN/TSSS: LVAR ILF TFUN indices
-  int flow_tfun_ = -1;                       // DYN/TSSS: CURR NFLVRY TFUN index
-  Eigen::VectorXd velocities_;               // 3NN: SetKinematics (empty: at rest)
-  bool moving_ = false;
-  double time_ = 0.0;
-  std::function<Eigen::Vector3d(const Eigen::Vector3d&, double)> flow_override_;
-  Eigen::VectorXd drag_damping_;  // 3NN
-  /// The line drag of an element at the last Residual, for DragStiffnessProduct (which
-  /// computes factor · ∂F/∂axis from it on demand: the residual itself does not need it).
-  struct ElementDrag {
-    bool valid = false;
-    double factor = 0.0;
-    Eigen::Vector3d axis = Eigen::Vector3d::Zero();
-    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // relative (fluid − element)
-    physics::DragCoefficients coefficients;
-  };
-  std::vector<ElementDrag> element_drag_;  // NE
 
-  // Elements.
-  std::vector<ElementData> elements_;
-  std::vector<double> dummy_tension_;  // NE: TangentOptions::dummy_tensions (F)
-  std::vector<double> catenary_h_;     // warm starts of the catenary iteration
-  std::vector<double> catenary_v_;
-
-  // Constraints.
-  std::vector<model::Constraint> fixity_;  // 3NN: FIX/FREE applied, limit changes
-  std::vector<Prescribed> prescribed_;
-  std::vector<int> prescribed_index_;  // 3NN: index into prescribed_, or -1
-  std::vector<LimitPoint> limits_;
-  struct SeabedContact {
-    int node = 0;         // 0-based
-    int limit_index = 0;  // into model.limits (an elastic() set)
-    double area = 0.0;    // contact area a (L²), from the last Residual
-  };
-  std::vector<SeabedContact> seabed_;
-  Eigen::VectorXd node_damping_;     // 3NN: the bodies' and the seabed's share of drag_damping_
-  std::vector<int> seabed_of_node_;  // NN: index into seabed_, −1 none
-  void SeabedAreas();
-  // Adds a symmetric 3×3 `block` of element e to the matrix values `v` (the tangent's
-  // pattern) at its free components: to both end nodes' diagonal blocks, and off_sign·block
-  // to the off-diagonal node block.
-  void ScatterElementBlock(int e, const Eigen::Matrix3d& block, double off_sign, double* v) const;
-  void AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r);
-  // The contact state of seabed_[i] at x: penetration p (L, > 0 below), and the normal
-  // pressure per area KBOT·p + CBOT·dp/dt (before the clip at 0).
-  void SeabedPressure(const SeabedContact& sc, const Eigen::VectorXd& x, double* p,
-                      double* pressure) const;
-  DofMap dofs_;
-  std::vector<bool> free_scratch_;
-  std::vector<model::Constraint> saved_fixity_;
-  std::vector<bool> saved_imposed_;
-
-  // Assembly.
-  std::unique_ptr<SparseMatrix> pattern_;
-  std::vector<int> diagonal_slot_;  // 3NN
-  std::vector<ElementSlots> element_slots_;
-  std::vector<double> element_tension_;  // NE: tensions of the last Residual
-  Eigen::VectorXd node_force_scale_;     // NN: Σ|element end forces| of the last Residual
-  Eigen::VectorXd damping_scratch_;      // 3NN
+  Loads loads_;
+  Flow flow_;
+  Kinematics kinematics_;
+  std::vector<ElementData> elements_;  // NE
+  Constraints constraints_;
+  Seabed seabed_;
+  Damping damping_;
+  Assembly assembly_;
 };
 
 }  // namespace seadyn::solve
