@@ -75,7 +75,11 @@ set(SEADYN_CORE_SOURCES
   src/model/builder_nodes.cc
   src/model/builder_bodies.cc
   src/model/builder_elements.cc
-  src/solve/static_problem.cc
+  src/solve/force_model.cc
+  src/solve/force_model_assembly.cc
+  src/solve/force_model_drag.cc
+  src/solve/force_model_limits.cc
+  src/solve/force_model_setup.cc
   src/solve/sparse_solver.cc
   src/solve/static_solver.cc
   src/solve/viscous_relaxation.cc
@@ -137,7 +141,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/deck/user_records_test.cc
   test/model/builder_test.cc
   test/model/environment_test.cc
-  test/solve/static_problem_test.cc
+  test/solve/force_model_test.cc
   test/solve/sparse_solver_test.cc
   test/solve/static_solver_test.cc
   test/solve/static_options_test.cc

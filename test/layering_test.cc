@@ -34,12 +34,12 @@ const fs::path kSourceDir = SEADYN_SOURCE_DIR;
 const std::vector<std::string> kStillReadingTheDeck = {
     "include/seadyn/solve/dynamics.h",
     "include/seadyn/solve/payout.h",
-    "include/seadyn/solve/static_problem.h",
+    "include/seadyn/solve/force_model.h",
     "include/seadyn/solve/static_solver.h",
     "include/seadyn/solve/stepper.h",
     "include/seadyn/solve/tsss.h",
     "src/solve/payout.cc",
-    "src/solve/static_problem.cc",
+    "src/solve/force_model.cc",
     "src/solve/stepper.cc",
 };
 

@@ -24,7 +24,7 @@
 #include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
-#include "seadyn/solve/static_problem.h"
+#include "seadyn/solve/force_model.h"
 #include "seadyn/solve/static_solver.h"
 #include "seadyn/solve/summary.h"
 
