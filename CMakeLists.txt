@@ -70,6 +70,12 @@ set(SEADYN_CORE_SOURCES
   src/solve/viscous_relaxation.cc
   src/solve/tsss.cc
   src/solve/stepper.cc
+  src/solve/integrator.cc
+  src/solve/integrator_context.cc
+  src/solve/integrator_dim.cc
+  src/solve/integrator_newmark.cc
+  src/solve/integrator_newmark_rfb.cc
+  src/solve/integrator_newmark_iterated.cc
   src/solve/dynamics.cc
   src/solve/mass.cc
   src/solve/payout.cc
