@@ -1,28 +1,14 @@
 #pragma once
 /// \file
 /// The DYN subanalysis (User's Manual 7.1, 7.1.10, 7.1.12, 7.1.17): runs the SAO's method
-/// (SOLU DIM, default, or RFB; see solve/stepper.h for the integrators, the step control and
-/// the messages) from T to TMAX and returns the final State, the output frames and the restart
-/// points, with a Summary.
+/// (solve/stepper.h) from T to TMAX and returns the final State, the output frames (OUTP) and
+/// the restart points (SAVE), with a Summary. A restart point continued with
+/// DynamicContext::continuation reproduces the uninterrupted run bit for bit.
 ///
-/// Output (OUTP 7.1.10 notes 2, 3): a frame at the start (T, the start state after INIT and
-/// IMPA), after every step at which t ≥ t_last_output + DTOUT (DTOUT > 0; it has precedence),
-/// or every NIPR steps (DTOUT = 0, NIPR > 0), and at the end (the final state, also on
-/// failure: the last good state). Neither given: start and end only.
-///
-/// Restart points (SAVE 7.1.12): DTRSRT > 0: after every step at which t ≥ t_last_save +
-/// DTRSRT (and at the end); an extra output frame is added there unless NIXPRN ≠ 0 or it is an
-/// output time anyway. DTRSRT = 0 with IRST = ±n: every n-th output frame is also a restart
-/// point. IRST = 0 and DTRSRT = 0: none. Each restart point is a full State (with
-/// accelerations and step_control): SolveDynamic(model, sao', context with continuation, that
-/// state) with sao' the same DYN (TMAX, NIPR, DTOUT, DTRSRT, ALPNEW, BETNEW, GAMNEW, IBG may be
-/// overridden as REST allows) continues the run and, when the integration words are unchanged,
-/// reproduces the uninterrupted run's later frames bit for bit (for kNewmarkRfb when DTU = DT).
-///
-/// Status: completed when TMAX was reached (or the progress callback stopped the run), failed
-/// with the manual's message otherwise (the state is then the last good one; no NaN anywhere).
-/// summary.iterations counts every corrector/Newton iteration; summary.residual is the last
-/// step's DNORM.
+/// Units are the deck's (L, T, F). Status completed when TMAX was reached (or the progress
+/// callback stopped the run), failed with the manual's message otherwise (the state is then the
+/// last good one; no NaN). summary.iterations counts every corrector/Newton iteration;
+/// summary.residual is the last step's DNORM.
 
 #include <optional>
 #include <vector>

@@ -2,87 +2,12 @@
 /// \file
 /// Payout and reel-in (User's Manual 7.1.11, PAYO): the payout ends of a DYN or TSSS
 /// subanalysis, the change of the payout element's unstretched length at the payout rate, and
-/// the topology events (mitosis, reel-in, live growth) as operations on a mutable
-/// model::Model copy and model::State (the integrators own the copy).
+/// the topology events (mitosis, reel-in, live growth) as operations on a mutable model::Model
+/// copy and model::State (the integrators own the copy). doc/readings.md gives the readings
+/// taken (lengths, mitosis and reel-in rules, fixity, live growth, length stops).
 ///
 /// Units are the deck's own: L length, T time (rates L/T). Node and element numbers in
 /// messages and in PayoutEvent are the deck's (NodeId, ElementId: 1-based).
-///
-/// Readings (README):
-///  - Unstretched length: between events the payout element's l0 changes by the integral of
-///    the rate, PAYV·F(T) with F the TFUN NPOVRY (1 when NPOVRY = 0), or the live rate set by
-///    SetRate, by the trapezoidal rule over each Advance interval (exact for a constant rate).
-///  - Mitosis (note 1): when the payout element's l0 exceeds AMAXL + l_ref during payout and
-///    growth is available, element JPELT + NELPOI enters with l0 = AMAXL and becomes the
-///    payout element; the old payout element keeps l0 − AMAXL. l_ref (rule A, "the initial
-///    unstretched length of the payout element") is the l0 the payout element had when it
-///    became the payout element (at the start of the SAO, at its entry, or after a reel-in
-///    merge), for the first mitosis of the end and when the entering element's material
-///    differs from the payout element's; AMAXL otherwise (rule B). "Exceeds" and "less than"
-///    carry a relative margin of 1e-12, so a length that lands exactly on the threshold (table
-///    8-9: 2 ft/s × DT 100 s into 5000 ft) splits on the next step, not on rounding noise.
-///    Example 8.4: element 4 (l0 11004.7 ft at the start) splits when it exceeds 16004.7 ft, at
-///    the first step past T = 2500 s (2500.5 s at DYN's DT 0.5; 2600 s in TSSS, DT 100); it
-///    keeps its start length
-///    (+ the overshoot of the step), element 5 enters with 5000 ft. (8.4's text says the line
-///    grows "to a maximum length of 10,000 foot": it does not fit rule A with AMAXL = 5000.)
-///  - Consistent entry (no tension spike): the old payout node moves to the division point on
-///    the old element's chord at the fraction s = l0_kept / l0_before from its inner node b, as
-///    the material point of the line there: with uniform strain the point at unstretched
-///    distance σ from b is x_b + (σ/l0)(x_p − x_b), so its velocity is the linear
-///    interpolation v_b + s (v_p − v_b) minus the drift s (l0'/l0)(x_p − x_b) of line flowing
-///    out of the winch at l0' (the payout rate), and State::accelerations (when the State has
-///    them) likewise (file payout.cc). Without the drift the short new element, paid out at
-///    the full rate while its inner node lags, goes slack within a few steps (the tension
-///    spike). The lumped momentum changes by exactly −m_s·l0_kept·(l0'/l0)·(x_p − x_b)/2: the
-///    continuum's flow momentum that the single element could not carry; the new payout
-///    node takes the old payout node's position, velocity and acceleration. Both elements keep
-///    the old element's strain, so both carry its tension (State::tensions is set; a Reid-NOAA
-///    State::viscous_tensions entry is copied likewise). State::move_origins is the
-///    integrator's (it hands the MOVE over); AppendNodeAndElement only extends it. The nodal mass
-///    follows from the unstretched lengths (solve/mass.h): split by length, total conserved when
-///    the materials are equal.
-///  - Fixity (notes 2-4, 6.14 note 2, 7.1.2 note 2): the node that leaves the payout point at
-///    a mitosis has its code-2 components freed (2 → 0; 1 and 3 stay: "remain fixed after
-///    mitosis"); a node that earlier became the payout node by reel-in gets back the codes it
-///    had before. The entering node keeps its own codes (1, 2 or 3 in every component; 2 is
-///    "fixed, reserved for payout" until its own mitosis frees it). Example 8.4: node 5
-///    (2,2,2) becomes free at the division point, node 6 (1,1,1) is the fixed, moved payout
-///    node. Nodes of the growth reserve must have codes 1, 2 or 3 in all three components
-///    (note 2) and reserved elements must be inactive at the start (zero length).
-///  - A MOVE of the payout node passes to the new payout node: PayoutEvent::old_payout_node /
-///    new_payout_node tell the integrator (it owns the prescribed motion).
-///  - Reel-in (note 1 "the reverse process", note 3): when the payout element's l0 falls below
-///    AMAXL (PayoutOptions::reel_in_length_fraction × AMAXL) during reel-in and reel-in is
-///    available, the element JPELT − NELPOI before it becomes the payout element with the sum
-///    of both lengths (mass conserved), its outer node takes the payout node's place (position,
-///    velocity and constraint codes, note 3), and the old payout element and node return to
-///    the reserve: inactive, the node fixed at the payout point (codes saved for re-entry, free
-///    components held with code 3). Counters: a mitosis adds one element available for
-///    reel-in, a reel-in returns one to the growth reserve, so payout, reel-in and payout again
-///    retrace the same elements and nodes. The node that is removed from the line's interior
-///    makes the reeled-in line straight there: the merged element's tension drops by the kink
-///    it had (small for a taut line).
-///  - AMAXL = 0: no mitosis or reel-in check (note 1); the payout element just changes length.
-///  - Growth reserve used up (NGROW exhausted) without live growth: the payout element keeps
-///    growing past the mitosis length (SEADYN's behaviour), reported once as a
-///    kReserveExhausted event whose message names the record and word NGROW.
-///  - The payout element's l0 never falls below PayoutOptions::min_element_length (relative to
-///    AMAXL, or to the start l0 when AMAXL = 0): reel-in stops there (rate held at 0) when
-///    nothing is left to merge, reported once as a kStop event naming NSHRINK.
-///  - Live growth (issue 5, no reserved elements; also for a PAYO end whose reserve is used up
-///    when PayoutOptions::grow_without_reserve): a new node and a new element are appended
-///    to the model copy (NN + 1, NE + 1, copying the payout element's material, kind and
-///    medium). The payout node stays the payout node (the winch stays attached to the same
-///    deck node): the new node goes to the division point, the old payout element is re-wired
-///    to end at it, and the new element (new node → payout node) becomes the payout element.
-///    Live reel-in reverses this; the retired pair is kept (inactive) and reused by the next
-///    growth, so the model only grows to the longest line paid out. Models with slave nodes
-///    cannot grow (slaves must be numbered last).
-///  - Length stops (issue 5): an end's line length is the sum of the l0 of its chain (the
-///    elements available for reel-in behind the payout element, the payout element, and those
-///    entered since); SetStops gives a minimum and a maximum: at a stop the l0 is clamped and
-///    the rate held at 0 in the blocked direction (one kStop event on reaching it).
 ///
 /// Failure: Create returns nullopt with a failed Summary (and deck errors in context.diags)
 /// naming the SAO, the record and the word, e.g. "DYN subanalysis, PAYO record 1, word 3
@@ -130,7 +55,7 @@ struct PayoutOptions {
   bool IsValid(std::string* why = nullptr) const;
 };
 
-/// A payout end without a PAYO record (the live node's winch, issue 5).
+/// A payout end without a PAYO record (the live node's winch).
 struct LivePayoutEnd {
   model::NodeId node;        ///< the payout node (fixed or moved: the attachment)
   model::ElementId element;  ///< the payout element; one of its nodes is `node`; active
@@ -234,7 +159,7 @@ class Payout {
   Payout& operator=(Payout&&) noexcept;
   ~Payout();
 
-  /// Adds a live end (issue 5). False with `*why` (naming "live payout end n") when the node
+  /// Adds a live end. False with `*why` (naming "live payout end n") when the node
   /// or element is not defined, the element is inactive or not at the node, the element
   /// length is not positive and finite, the stops are not ordered, or the node or element
   /// already belongs to an end. Returns the end's index in `*index`.

@@ -1,100 +1,13 @@
 #pragma once
 /// \file
 /// The static subanalyses DEAD and LIVE (User's Manual sections 3, 7.1.14, 7.1.15, 9, 10.3):
-/// SolveStatic runs the SAO's solution method (SOLU SOPTN) on its StaticProblem and returns
-/// the final State, the output frames and the reactions, with a Summary.
+/// SolveStatic runs the SAO's solution method (SOLU SOPTN: MNR, the default, RFB, SLI; VRR
+/// and VRS are dispatched to solve/viscous_relaxation.h) on its StaticProblem and returns the
+/// final State, the output frames (OUTP) and the reactions, with a Summary. doc/readings.md
+/// gives the load stepping, the norms, the damping, the step control and the readings taken.
 ///
-/// Methods here: MNR (modified Newton-Raphson, default), RFB (residual feedback), SLI
-/// (straight linear increments). VRR and VRS are dispatched to SolveViscousRelaxation
-/// (solve/viscous_relaxation.cc).
-///
-/// Load stepping (STEP): λ goes from 0 to 1 in JSTEPR steps of 1/JSTEPR; NSTUP = n > 1 divides
-/// the first step into n substeps in the arithmetic progression 1, 2, ..., n (sizes
-/// k·Δ/(n(n+1)/2)).
-///
-/// Output (OUTP, 7.1.10): a frame at the start (λ = 0, the start state), after every converged
-/// (or completed) step at which λ ≥ λ_last_output + NIPR·(1/JSTEPR) (NIPR = 1: every step,
-/// whatever its size; NIPR ≤ 0 or no OUTP: no intermediate frames), and at the end (the final
-/// state, also on failure: the last good state).
-///
-/// MNR, exactly (the readings taken, README):
-///  - Dummy tensions (TangentOptions::dummy_tensions): every tangent of the first load step
-///    (with its NSTUP substeps and retries); the first step's converged state carries real
-///    tension, so later steps use the actual tensions.
-///  - Iteration on a step: δ = K̃⁻¹ R(λ, x), x += δ, with K̃ = K_T + DMU·D (TangentOptions)
-///    factorised at the last tangent update. Constraints: the prescribed components are set at
-///    the step's λ before iterating; limits are imposed as soon as an iterate crosses them
-///    (the tangent is then re-formed), and released at convergence (then the step iterates
-///    again), at most 2·(limit count) + 4 active-set passes per step.
-///  - Convergence: RNORM ≤ |RERR| and DNORM ≤ |DERR| after an iteration (note 2):
-///      RERR > 0: RNORM = sqrt(Σ R_i²/N)/T_max, N free components, T_max the largest element
-///                tension (when no element is in tension: the largest |load| component, else 1);
-///      RERR < 0: RNORM = sqrt(Σ R_i²/M), M = 3·NN every nodal component (the fixed ones
-///                included in the count; the sum is over the free components);
-///      DERR > 0: DNORM = sqrt(Σ Δ(Δq_i)²/N), the RMS of the iteration's correction δ (L). The
-///                OCR'd formula divides the sum by a garbled copy of itself; the evident
-///                reading is the plain RMS, the relative form being DERR < 0's;
-///      DERR < 0: DNORM = sqrt(Σ Δ(Δq_i)² / Σ Δq_i²), Δq the step's accumulated increment.
-///  - Numerical damping (DMU, SOLU word 3) decays with the residual, Levenberg-Marquardt
-///    style: a tangent formed at the start of a step gets the full DMU, one re-formed later
-///    DMU·min(RNORM/RNORM_start, d), d divided by 10 at every re-formation for slow progress
-///    and reset to 1 after a residual increase; a factorisation that fails with the decayed
-///    damping is silently retried with the full DMU before the ladder below. A damping the
-///    ladder raised decays the same way (its full value being the silent retry): kept whole
-///    for the step, the ladder's 0.001 slowed the towed body's final contraction from 0.27 to
-///    0.86 per iteration (its lateral stiffness T/l is small). DMU shapes the iteration only (the
-///    equilibrium R = 0 is the same); without the decay DMU·EA, far above the real tensions of a
-///    stiff chain (EA 1.674e9 N, DMU 0.1), made MNR crawl at 0.2 % per iteration (the OrcaFlex
-///    chain: LMITER on every retry; now 42 iterations, VRR's answer).
-///  - A continued SAO (StaticContext::start_load_factor = λ0 > 0, REST): the steps after λ0,
-///    the start frame at λ0, no first-step dummy tensions or NSTUP substeps.
-///  - Tangent updates (NRUP = 100·a + s, default 205): a new K_T at the first step, then at the
-///    start of every s-th step after the last update; within a step after a alternating-sign
-///    trials (an iteration whose correction reverses the previous one: δ_k·δ_(k−1) < 0), after
-///    a residual norm increase, after a limit change, and at every retried step.
-///  - Step-length control (ours, not the manual's): an iteration's correction is scaled down
-///    so that no node moves more than 0.5·l_min, l_min the shortest active element's
-///    max(l0, current length); such an iteration re-forms the tangent and does not count as a
-///    residual increase for the divergence test. A linear correction of many element lengths
-///    is no Newton step (the tangent's small rotations become stretches): the hanging towed
-///    body put into the full current in one step (first correction 14 element lengths) or
-///    swinging back when it is removed went through states with every element slack (singular
-///    even with DMU 0.1) and diverged. Converging iterations move far less and are unaffected.
-///  - Extrapolation (PARMT, note 5): the first estimate of step s > 1 is x_(s−1) + PARMT·(x_(s−1)
-///    − x_(s−2)) scaled by the step size ratio, on the free components.
-///  - 1-D search (SRCHFC, note 4): SRCHFC > 0: when an alternating-sign trial is detected, the
-///    correction is scaled by the factor α minimising |R| along δ, found by a secant search on
-///    R(x + αδ)·δ starting from α = SRCHFC (at most 4 residual evaluations, α in [0.05, 1]);
-///    SRCHFC = 0: no search (alternation still counted for NRUP); SRCHFC < 0: no alternating
-///    estimate checks at all.
-///  - Divergence on a step: a non-finite value, RNORM above 1e4·max(RNORM at the step's start,
-///    |RERR|), four successive residual norm increases with RNORM above |RERR| (the manual's
-///    "repeated increases"; the fluid loads' nonsymmetric derivative is not in K_T, so the
-///    iteration can grow for a few iterations before it contracts), or LMITER iterations without
-///    convergence: "LAST TWO RESIDUAL AND DISPLACEMENT NORMS R(i−1) D(i−1) R(i) D(i) KOUNT = i",
-///    then the step is retried from the last converged state with half the step size
-///    ("STEP SIZE REDUCED TO Δλ ON INCREMENT s RESIDUAL AND DISPLACEMENT NORMS R D": the
-///    manual's two lines joined by a space, as every multi-line message)
-///    and a new K_T; after KONVRT successive reductions the next failure aborts: "DIVERGENCE ON
-///    STEP s AT λ" (λ the load factor the failed step aimed at).
-///  - Step growth (JMPDT): after JMPDT successive converged steps at a reduced size the size is
-///    doubled, never above the nominal 1/JSTEPR ("NEW STEP SIZE = Δλ"); JMPDT ≤ 0: no growth.
-///  - Singular tangent (note 1): "EQUATION DECOMPOSITION FAILED ON ROW r (node n, direction D)",
-///    then the factorisation is retried with DMU = 0.001 and then 0.1 (each value above the
-///    current DMU; "NEW DAMPING = v" each), kept for the rest of the step; when every value
-///    fails: "SINGULAR EQUATIONS WITH NUMERICAL DAMPING FACTOR OF v" and a step size reduction
-///    as above.
-///
-/// RFB and SLI: one tangent and one linear solve per step, formed at the start of the step with
-/// the dummy tensions as a floor in every step (they never iterate to equilibrium, so the state
-/// after a step generally carries less than its dummy tensions: table 8-2's 100 RFB steps from
-/// an unstressed horizontal line need them throughout) and the user's DMU (no ladder), RFB: K δ =
-/// R(λ_new, x) (the previous step's residual fed back), SLI: K δ = R(λ_new, x) − R(λ_old, x_old)
-/// (the load change only). A singular or indefinite tangent terminates the case (the EQUATION
-/// DECOMPOSITION message, then for a negative pivot "ROW r OF STIFFNESS MATRIX HAS NEGATIVE
-/// DIAGONAL TERM = v"). A free limited node crossing its limit inside a step divides it: "DIVIDED
-/// STEP SIZES a b" (a the part of the step's Δλ that reaches the limit, b the rest, taken with the
-/// limit imposed); releases are checked after each step. Status completed.
+/// Units are the deck's (L, F). Failure is a Summary with status failed and the manual's
+/// section-10.3 messages; the State returned is then the last good one (never a NaN).
 
 #include <Eigen/Core>
 #include <string>

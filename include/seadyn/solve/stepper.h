@@ -1,86 +1,17 @@
 #pragma once
 /// \file
-/// The time-domain integrators of DYN (User's Manual sections 3, 7.1.14, 7.1.17, 9, 10.3) as a
-/// stepper: `Stepper::Create` sets up the problem once (force model = StaticProblem, nodal
-/// mass = solve/mass.h), `AdvanceTo` advances a State to a target time with inputs that may
-/// change between calls (the live node, issue 4.6), `Step` takes one time step (SolveDynamic,
-/// solve/dynamics.h, drives it with its output and restart schedule).
+/// The time-domain integration of a DYN (User's Manual sections 3, 7.1.14, 7.1.17, 10.3):
+/// `Stepper::Create` sets the problem up once, `Step` takes one time step (SolveDynamic,
+/// solve/dynamics.h, drives it), `AdvanceTo` advances a State to a target time with inputs
+/// that may change between calls (the live node). The integrators (DynamicMethod) are in
+/// solve/integrator.h; doc/readings.md gives the equations of motion, the step control and
+/// the readings taken.
 ///
-/// Equations of motion on the free components (component c = 3i + j as StaticProblem):
-///     M a + C_R v = F(x, v, t),   C_R = DALPHA·M + DBETA·K_T (SOLU note 3),
-/// F = StaticProblem::Residual at the time's load factors (LOAD/LVAR sets and CURR from their
-/// TFUNs, gravity held at 1), the drag from the fluid velocity relative to the nodes
-/// (StaticProblem::SetKinematics), plus the material damping of each straight element (6.13
-/// note 4): Kelvin, an axial force CA1·dε/dt added to the tension; Reid-NOAA likewise with
-/// the dashpot CA1 in series with the spring EA1 (a Maxwell branch in parallel with the law,
-/// its tension State::viscous_tensions integrated exactly for a constant strain rate over the
-/// step). No damping force on a slack tension-only element. M is the lumped nodal mass with added
-/// mass (MassMatrixKind::kLumpedDiagonal by default). K_T of the Rayleigh term is the tangent at
-/// the start of the step.
-///
-/// Methods (DynamicMethod):
-///  - kDim, the manual's Direct Integration Method: the generalised Newmark difference
-///    equations (ALPNEW α, BETNEW β, GAMNEW γ) with a fixed-point corrector and no stiffness
-///    matrix: a⁽ᵏ⁺¹⁾ = M⁻¹[F(x⁽ᵏ⁾, v⁽ᵏ⁾, t) − C_R v⁽ᵏ⁾], x⁽ᵏ⁾ = x̃ + βΔt² a⁽ᵏ⁾, v⁽ᵏ⁾ = ṽ + γΔt a⁽ᵏ⁾
-///    (x̃, ṽ the Newmark predictors), iterated until DNORM ≤ |DERR| (only displacements are
-///    checked, SOLU note 2). Conditionally convergent: DT ≤ 0 estimates the step from the
-///    largest nodal frequency (Gershgorin bound of K_T and the damping over M).
-///  - kNewmarkRfb, the manual's implicit RFB: one linear solve per step with the effective
-///    tangent K* = K_T + (γ/(βΔt))C + M/(βΔt²), refactorised every DTU, the dynamic residual fed
-///    back at the next step.
-///  - kNewmarkIterated (ours, default for live stepping): the same equations iterated by
-///    Newton to DNORM ≤ |DERR| and RNORM ≤ |RERR| each step, K* refactorised at every step's
-///    start (so that a step depends only on the State): accurate and unconditionally stable at
-///    large steps (β = 1/4, γ = 1/2 unless TIME gives BETNEW/GAMNEW). A Newton correction
-///    that reduces DNORM by less than 0.7 is halved (a tension-only element switching between
-///    slack and taut otherwise makes a 2-cycle). K* includes (γ/(βΔt)) times the drag's
-///    velocity Jacobian (StaticProblem::drag_damping, diagonal) and the Kelvin dashpots.
-///  DNORM in DYN (SOLU note 2: "the norm selection is the opposite of the static one"):
-///  DERR > 0 the correction relative to the step's increment, √(Σδ²/ΣΔq²); DERR < 0 the RMS
-///  correction √(Σδ²/N) (L). RNORM as the static RERR (RERR > 0 relative to T_max).
-///  ALPNEW α (−1/3 ≤ α ≤ 0) is the Hilber–Hughes–Taylor weighting of the Newmark methods: the
-///  forces are taken as (1 + α)F_(n+1) − αF_n; DIM ignores it (its corrector has no use for it).
-///
-/// Step control (SOLU JMPDT, LMITER, KONVRT; section 10.3): a step whose iteration diverges —
-/// (a) the largest acceleration more than doubled in one iteration (DIM; read as a signal only
-/// while DNORM is not decreasing), (b) DNORM > 1e12, (c) DNORM
-/// increased in three successive iterations, (d) a displacement increment above 1e10, (e) more
-/// than LMITER iterations — gives "DIVERGING NONLINEAR ITERATION AT TIME t STEP n WITH A TIME
-/// INCREMENT OF Δt LAST TWO NORMS d1 d2 KOUNT = k", then is retried from its start with the
-/// step min(Δt/2, new estimate): "TIME STEP REDUCED TO Δt ON STEP n NORM = d". After KONVRT
-/// successive reductions, or at once when JMPDT < 0 (the step is forced), the run stops:
-/// "DYNAMIC SOLUTION DOES NOT CONVERGE AT TIME t WITH A TIME INCREMENT OF Δt LAST TWO NORMS d1
-/// d2", status failed, the last good State kept (never a NaN). After JMPDT > 0 successive
-/// converged steps at a reduced step it is doubled, never above its upper bound; JMPDT = 0: no
-/// growth.
-///
-/// Constraints and motion: FIX/FREE and limits as StaticProblem. MOVE (codes 1, 2, 3 with TFUN
-/// factors; MVC 0 holds the factor at 1; a component with MC 0 in a DYN MOVE record stays
-/// where it is — read as: it keeps its State constraint code, as StaticProblem does): code 1 x =
-/// x_start + AMP·f(t), v, a from f's derivatives; code 2 v = AMP·f(t), x by the trapezoidal rule;
-/// code 3 a = AMP·f(t), v and x integrated exactly for a linear a. No limit on the number of moved
-/// nodes. Limits are imposed when a free node crosses them (its velocity and acceleration
-/// components then zeroed: an inelastic contact) and released when the net vertical force off the
-/// limit exceeds RELFAC times the external loads at the node (6.10 note 3). SBUO: while its node is
-/// held by a limit, the vertical component follows the limit coordinate + SBAMP·f(t) (NMOTN 1), or
-/// its velocity/acceleration (2, 3). INIT sets the start velocities (a continuation does not). IMPA
-/// adds the body to the node at the start (IOPT 1: a new lumped body, weight and drag included;
-/// IOPT 0: its mass and added mass only) and gives the node the momentum-conserving velocity (m_n
-/// v_n + m_b VIB)/(m_n + m_b).
-///
-/// Payout (PAYO, solve/payout.h): each step is solved with the payout elements' lengths at its
-/// end (Payout::PreviewLength: no rate·Δt lag); the ends advance after the accepted step (a
-/// retried step has no payout side effects); a mitosis or reel-in re-creates the problem and the
-/// mass on the grown model (model()), hands a MOVE of the old payout node to the new one, and takes
-/// the accelerations from the equations of motion at the new configuration.
-///
-/// Allocation: Create and a topology change (payout mitosis, a new set of moved nodes)
-/// allocate; Step and AdvanceTo in the steady loop do not (all scratch preallocated; a
-/// message is built only when something happens; the Newmark factorisation is an LDLᵀ on a
-/// once-permuted copy, test/solve/dynamics_alloc_test.cc counts malloc calls). Deterministic: the
-/// same start State, options and inputs give the same numbers bit for bit (no threads, no
-/// time-of-day, no unordered containers); a step depends only on the State, so a run continued from
-/// a saved State reproduces the uninterrupted one.
+/// Units are the deck's: L length, T time, F force. Failure is a StepReport (or, for Create, a
+/// Summary) with status failed and the manual's section-10.3 messages; the State is then the
+/// last good one (never a NaN). Step and AdvanceTo allocate nothing in the steady loop
+/// (test/solve/dynamics_alloc_test.cc); the same start State, options and inputs give the same
+/// numbers bit for bit.
 
 #include <Eigen/Core>
 #include <functional>
