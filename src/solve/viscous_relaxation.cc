@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "seadyn/solve/sparse_solver.h"
+#include "seadyn/solve/static_solver.h"
 
 namespace seadyn::solve {
 namespace {
@@ -175,6 +177,437 @@ bool CheckOptions(const StaticProblem& problem, const StaticOptions& options, do
   return true;
 }
 
+using Eigen::VectorXd;
+
+/// One run of VRR or VRS: the pseudo-time steps from λ0 to the converged state at λ = 1.
+class ViscousRelaxation {
+ public:
+  ViscousRelaxation(StaticProblem& problem, const StaticOptions& options, VrTrace* trace);
+  StaticResult Run();
+
+ private:
+  /// What an iteration leads to.
+  enum class Next { kIterate, kConverged, kFailed };
+
+  bool Start();
+  bool FindDiagonalSlots();
+  void InitIteration();
+  Next Iterate();
+  std::optional<VrEvent> SolveDamped(double target);
+  std::optional<VrEvent> EvaluateTrial(double target, int step, VrIteration* it);
+  std::optional<Next> CheckGrowth(bool full, int step, VrIteration* it);
+  void Accept(double target, bool full, const VrIteration& it);
+  Next AfterAccept(bool full, int step, VrIteration* it);
+  void AdaptToSlowConvergence(int step);
+  bool Reject(VrIteration* it, VrEvent event);
+  bool ResetAfterLimitChange(int step);
+  StaticResult Finish(double lambda);
+  StaticResult Failure();
+
+  StaticProblem& problem_;
+  const StaticOptions& options_;
+  VrTrace& trace_;
+  StaticResult result_;
+  Summary& summary_;
+  const bool vrs_;
+  // SEADYN's reader could not tell a blank word from 0: DALPHA = 0, DBETA = 0 and DMU = 0 take
+  // the VR defaults (1.0, 1.0, 0.001).
+  const double alpha_;
+  double h_;
+  double mu_;
+  const double rerr_, derr_;
+  const int konvrt_;
+  const model::Model& model_;
+  const model::State& start_;
+  const int n_;
+
+  VectorXd x_, r_;
+  std::string why_;
+  double lambda0_ = 0.0;
+  double load_scale_ = 1.0;
+  SparseMatrix k_;
+  SparseSolver solver_;
+  std::vector<int> diagonal_slot_;  // where each diagonal term is in k_'s value array
+
+  VectorXd v_;  // pseudo-velocity (free components)
+  VectorXd v_trial_, x_base_, x_trial_, dx_, b_, f_, d_, r_base_, r_trial_;
+  VectorXd r_tilde_;  // VRS: the linearised residual at (λ, x)
+  VectorXd x_best_, r_best_;
+  bool have_best_ = false;
+  double best_residual_ = std::numeric_limits<double>::infinity();
+  double best_velocity_ = std::numeric_limits<double>::infinity();
+  double coefficient_ = 0.0;  // μ/(αh) of the last damped matrix
+
+  std::vector<double> schedule_;
+  std::size_t next_load_ = 0;
+  double lambda_ = 0.0;
+  bool first_step_ = false;
+  int failures_ = 0;  // rejections and restarts since the last progress
+  NormHistory velocities_, residuals_;
+  OutputSchedule output_;
+  int limit_cap_ = 0;
+  int limit_changes_ = 0;
+  double last_residual_ = 0.0, last_velocity_ = 0.0;
+};
+
+ViscousRelaxation::ViscousRelaxation(StaticProblem& problem, const StaticOptions& options,
+                                     VrTrace* trace)
+    : problem_(problem),
+      options_(options),
+      trace_(*trace),
+      summary_(result_.summary),
+      vrs_(options.method == SolutionMethod::kVrs),
+      alpha_(options.dalpha == 0.0 ? 1.0 : options.dalpha),
+      h_(options.dbeta == 0.0 ? 1.0 : options.dbeta),
+      mu_(options.dmu_given && options.dmu != 0.0 ? options.dmu : kVrDefaultDamping),
+      rerr_(std::abs(options.rerr)),
+      derr_(std::abs(options.derr)),
+      konvrt_(std::max(options.konvrt, 0)),
+      model_(problem.model()),
+      start_(problem.start_state()),
+      n_(problem.component_count()),
+      output_(options.print_steps, 1.0 / std::max(options.steps, 1)) {}
+
+StaticResult ViscousRelaxation::Run() {
+  trace_ = VrTrace{};
+  summary_.status = SolveStatus::kFailed;
+  if (!Start()) return Finish(lambda0_);
+  InitIteration();
+  Next next = Next::kIterate;
+  while (next == Next::kIterate) next = Iterate();
+  if (next == Next::kFailed) return Failure();
+  summary_.status = SolveStatus::kConverged;
+  summary_.residual = last_residual_;
+  return Finish(lambda_);
+}
+
+StaticResult ViscousRelaxation::Finish(double lambda) {
+  AppendFrame(problem_, lambda, x_, r_, &result_.frames);
+  result_.state = problem_.MakeState(lambda, x_);
+  result_.reactions = problem_.Reactions(r_);
+  trace_.final_damping = mu_;
+  trace_.final_step_size = h_;
+  return std::move(result_);
+}
+
+StaticResult ViscousRelaxation::Failure() {
+  summary_.messages.push_back("FAILURE IN VISCOUS RELAXATION SOLUTION");
+  summary_.status = SolveStatus::kFailed;
+  if (have_best_ && !vrs_) {
+    x_ = x_best_;
+    r_ = r_best_;
+  }
+  summary_.residual =
+      ResidualNorm(problem_.dofs(), r_, options_.rerr, problem_.MaxTension(x_), load_scale_);
+  if (!std::isfinite(summary_.residual)) summary_.residual = 0.0;
+  return Finish(lambda_);
+}
+
+bool ViscousRelaxation::Start() {
+  x_ = problem_.start_positions();
+  r_ = VectorXd::Zero(n_);
+  lambda0_ = problem_.start_load_factor();  // a continued SAO's λ0 (else 0)
+  if (!problem_.Residual(lambda0_, x_, &r_, &why_)) {
+    Fail(why_, &summary_);
+    r_.setZero();
+    return false;
+  }
+  AppendFrame(problem_, lambda0_, x_, r_, &result_.frames);
+  if (!CheckOptions(problem_, options_, alpha_, h_, &summary_)) return false;
+  load_scale_ = problem_.load_scale();
+  k_ = problem_.MakeTangentMatrix();
+  k_.makeCompressed();
+  solver_.Analyze(k_);
+  return FindDiagonalSlots();
+}
+
+bool ViscousRelaxation::FindDiagonalSlots() {
+  // The pattern holds every diagonal.
+  diagonal_slot_.assign(static_cast<std::size_t>(n_), -1);
+  for (int c = 0; c < n_; ++c) {
+    for (int p = k_.outerIndexPtr()[c]; p < k_.outerIndexPtr()[c + 1]; ++p) {
+      if (k_.innerIndexPtr()[p] == c) diagonal_slot_[static_cast<std::size_t>(c)] = p;
+    }
+    if (diagonal_slot_[static_cast<std::size_t>(c)] < 0) {
+      Fail("internal error: the tangent pattern has no diagonal term for row " +
+               std::to_string(c + 1),
+           &summary_);
+      return false;
+    }
+  }
+  return true;
+}
+
+void ViscousRelaxation::InitIteration() {
+  v_ = VectorXd::Zero(n_);
+  v_trial_ = v_;
+  x_base_ = x_;
+  x_trial_ = x_;
+  dx_ = v_;
+  b_ = v_;
+  f_ = v_;
+  d_ = v_;
+  r_base_ = v_;
+  r_trial_ = v_;
+  r_tilde_ = r_;
+  MaskConstrained(problem_.dofs(), &r_tilde_);
+  x_best_ = x_;
+  r_best_ = r_;
+  schedule_ = LoadSchedule(options_.steps, options_.startup_substeps);
+  lambda_ = lambda0_;
+  // A continued SAO resumes with the steps after λ0, past its first step.
+  while (next_load_ + 1 < schedule_.size() && schedule_[next_load_] <= lambda0_ + 1e-12) {
+    ++next_load_;
+  }
+  first_step_ = lambda0_ == 0.0;
+  output_.set_last(lambda0_);
+  limit_cap_ = 2 * static_cast<int>(model_.limit_locations.size()) + 4;
+  trace_.iterations.reserve(static_cast<std::size_t>(options_.lmiter) + schedule_.size() + 16);
+}
+
+bool ViscousRelaxation::Reject(VrIteration* it, VrEvent event) {
+  // Counts against KONVRT, then more damping. False when the solution is given up.
+  it->event = event;
+  trace_.iterations.push_back(*it);
+  ++failures_;
+  if (failures_ > konvrt_) return false;
+  mu_ = mu_ < 1e-8 ? 0.001 : mu_ * kVrDampingFactor;
+  if (!(mu_ <= kVrMaxDamping)) return false;
+  summary_.messages.push_back("NEW DAMPING = " + Num(mu_));
+  return true;
+}
+
+bool ViscousRelaxation::ResetAfterLimitChange(int step) {
+  // After a change of the active set the residual, velocities and histories start afresh.
+  // False (with its message) when the solution must stop.
+  if (!problem_.Residual(lambda_, x_, &r_, &why_)) {
+    summary_.messages.push_back(why_);
+    return false;
+  }
+  MaskConstrained(problem_.dofs(), &v_);
+  r_tilde_ = r_;
+  MaskConstrained(problem_.dofs(), &r_tilde_);
+  velocities_.Clear();
+  residuals_.Clear();
+  have_best_ = false;
+  best_residual_ = std::numeric_limits<double>::infinity();
+  best_velocity_ = std::numeric_limits<double>::infinity();
+  if (++limit_changes_ <= limit_cap_) return true;
+  summary_.messages.push_back("LIMIT CONDITIONS DID NOT SETTLE: " + std::to_string(limit_changes_) +
+                              " CHANGES BY STEP " + std::to_string(step));
+  return false;
+}
+
+ViscousRelaxation::Next ViscousRelaxation::Iterate() {
+  const double target = next_load_ < schedule_.size() ? schedule_[next_load_] : 1.0;
+  const bool full = target >= 1.0;
+  const int step = trace_.accepted_steps + 1;
+  if (full) {
+    if (trace_.full_load_steps >= options_.lmiter) {
+      summary_.messages.push_back("VR ITERATION LIMIT " + std::to_string(options_.lmiter) +
+                                  " REACHED ON STEP " + std::to_string(step) + ", RESIDUAL NORM " +
+                                  Num(last_residual_) + " VELOCITY NORM " + Num(last_velocity_));
+      return Next::kFailed;
+    }
+    ++trace_.full_load_steps;
+  }
+  ++summary_.iterations;
+  VrIteration it;
+  it.iteration = summary_.iterations;
+  it.step = step;
+  it.load_factor = target;
+  it.damping = mu_;
+  it.step_size = h_;
+  std::optional<VrEvent> rejected = SolveDamped(target);
+  if (!rejected) rejected = EvaluateTrial(target, step, &it);
+  if (rejected) return Reject(&it, *rejected) ? Next::kIterate : Next::kFailed;
+  if (const std::optional<Next> repeat = CheckGrowth(full, step, &it)) return *repeat;
+  Accept(target, full, it);
+  return AfterAccept(full, step, &it);
+}
+
+std::optional<VrEvent> ViscousRelaxation::SolveDamped(double target) {
+  const DofMap& dofs = problem_.dofs();
+  // The start of the step: the prescribed components at the new λ, the residual there.
+  x_base_ = x_;
+  problem_.ApplyPrescribed(target, &x_base_);
+  if (target == lambda_ && x_base_ == x_) {
+    r_base_ = r_;
+  } else if (!problem_.Residual(target, x_base_, &r_base_, &why_)) {
+    summary_.messages.push_back(why_);
+    return VrEvent::kNotFinite;
+  }
+  // The damped matrix K + C/(αh) and the right-hand side.
+  TangentOptions tangent_options;
+  tangent_options.dummy_tensions = first_step_;
+  if (!problem_.Tangent(target, x_base_, tangent_options, &k_, &why_)) {
+    summary_.messages.push_back(why_);
+    return VrEvent::kNotFinite;
+  }
+  NodeDamping(k_, diagonal_slot_, dofs, &d_);
+  coefficient_ = mu_ / (alpha_ * h_);
+  double* values = k_.valuePtr();
+  const double memory = (1.0 - alpha_) / alpha_ * mu_;
+  for (int c = 0; c < n_; ++c) {
+    if (!dofs.is_free(c)) {
+      f_[c] = 0.0;
+      b_[c] = 0.0;
+      continue;
+    }
+    values[diagonal_slot_[static_cast<std::size_t>(c)]] += coefficient_ * d_[c];
+    f_[c] = vrs_ ? r_tilde_[c] + (r_base_[c] - r_[c]) : r_base_[c];
+    b_[c] = f_[c] + memory * d_[c] * v_[c];
+  }
+  const FactorResult factor = solver_.Factorize(k_);
+  if (!factor.ok()) {
+    summary_.messages.push_back(DecompositionFailedMessage(factor.component));
+    return VrEvent::kSingular;
+  }
+  if (!solver_.Solve(b_, &dx_)) return VrEvent::kNotFinite;
+  return std::nullopt;
+}
+
+std::optional<VrEvent> ViscousRelaxation::EvaluateTrial(double target, int step, VrIteration* it) {
+  const DofMap& dofs = problem_.dofs();
+  MaskConstrained(dofs, &dx_);
+  x_trial_ = x_base_ + dx_;
+  for (int c = 0; c < n_; ++c) {
+    v_trial_[c] = dofs.is_free(c) ? (dx_[c] / h_ - (1.0 - alpha_) * v_[c]) / alpha_ : 0.0;
+  }
+  int element = -1;
+  const double strain = MaxStrain(model_, start_, x_trial_, &element);
+  if (!(strain <= kVrExcessiveStrain)) {
+    summary_.messages.push_back("EXCESSIVE STRAIN ON ELEMENT " + std::to_string(element + 1) +
+                                " ON STEP " + std::to_string(step) + ", " + Num(strain));
+    return VrEvent::kExcessiveStrain;
+  }
+  if (!problem_.Residual(target, x_trial_, &r_trial_, &why_)) {
+    summary_.messages.push_back(why_);
+    return VrEvent::kNotFinite;
+  }
+  it->residual_norm =
+      ResidualNorm(dofs, r_trial_, options_.rerr, problem_.LastMaxTension(), load_scale_);
+  it->velocity_norm = Rms(dofs, v_trial_);
+  it->displacement_norm = Rms(dofs, dx_);
+  if (!std::isfinite(it->residual_norm) || !std::isfinite(it->velocity_norm) ||
+      !std::isfinite(it->displacement_norm)) {
+    it->residual_norm = it->velocity_norm = it->displacement_norm = 0.0;
+    return VrEvent::kNotFinite;
+  }
+  return std::nullopt;
+}
+
+std::optional<ViscousRelaxation::Next> ViscousRelaxation::CheckGrowth(bool full, int step,
+                                                                      VrIteration* it) {
+  if (!full) return std::nullopt;
+  const double rnorm = it->residual_norm, vnorm = it->velocity_norm;
+  if (velocities_.size() > 0 && velocities_.Back() > 0.0 &&
+      vnorm > kVrVelocityGrowth * velocities_.Back()) {
+    summary_.messages.push_back("INCREASING VELOCITY NORM ON STEP " + std::to_string(step) +
+                                " NORM VALUES " + velocities_.Last(3) + " " + Num(vnorm) +
+                                " REPEAT STEP");
+    return Reject(it, VrEvent::kVelocityIncrease) ? Next::kIterate : Next::kFailed;
+  }
+  if (!vrs_ && residuals_.size() >= 2 && residuals_.Back(1) < residuals_.Back(0) &&
+      residuals_.Back(0) < rnorm) {
+    summary_.messages.push_back("INCREASING RESIDUAL NORM ON STEP " + std::to_string(step) +
+                                " LAST THREE RESIDUAL NORMS " + residuals_.Last(2) + " " +
+                                Num(rnorm));
+    if (!Reject(it, VrEvent::kResidualIncrease)) return Next::kFailed;
+    if (have_best_) {  // restart from the lowest residual so far
+      x_ = x_best_;
+      r_ = r_best_;
+      v_.setZero();
+      velocities_.Clear();
+      residuals_.Clear();
+    }
+    return Next::kIterate;
+  }
+  return std::nullopt;
+}
+
+void ViscousRelaxation::Accept(double target, bool full, const VrIteration& it) {
+  const double rnorm = it.residual_norm, vnorm = it.velocity_norm;
+  if (vrs_) {
+    const DofMap& dofs = problem_.dofs();
+    for (int c = 0; c < n_; ++c) {
+      r_tilde_[c] = dofs.is_free(c) ? f_[c] - b_[c] + coefficient_ * d_[c] * dx_[c] : 0.0;
+    }
+  }
+  x_ = x_trial_;
+  v_ = v_trial_;
+  r_ = r_trial_;
+  lambda_ = target;
+  first_step_ = false;
+  ++trace_.accepted_steps;
+  last_residual_ = rnorm;
+  last_velocity_ = vnorm;
+  velocities_.Push(vnorm);
+  if (next_load_ < schedule_.size()) ++next_load_;
+  if (!full) {
+    failures_ = 0;
+    if (output_.Due(lambda_)) AppendFrame(problem_, lambda_, x_, r_, &result_.frames);
+    return;
+  }
+  residuals_.Push(rnorm);
+  if (vrs_ ? vnorm < best_velocity_ : rnorm < best_residual_) failures_ = 0;
+  best_velocity_ = std::min(best_velocity_, vnorm);
+  if (rnorm < best_residual_) {
+    best_residual_ = rnorm;
+    x_best_ = x_;
+    r_best_ = r_;
+    have_best_ = true;
+  }
+}
+
+ViscousRelaxation::Next ViscousRelaxation::AfterAccept(bool full, int step, VrIteration* it) {
+  it->event = VrEvent::kAccepted;
+  // Limits imposed by the step.
+  if (problem_.ImposeLimits(&x_).any()) {
+    trace_.iterations.push_back(*it);
+    return ResetAfterLimitChange(step) ? Next::kIterate : Next::kFailed;
+  }
+  if (full) {
+    const double rnorm = it->residual_norm, vnorm = it->velocity_norm;
+    const bool small_motion = it->displacement_norm <= derr_ && vnorm <= derr_;
+    const bool done = vrs_
+                          ? small_motion
+                          : (rnorm <= rerr_ && small_motion) || rnorm <= kVrVeryLowResidual * rerr_;
+    if (done) {
+      if (problem_.ReleaseLimits(r_).any()) {
+        trace_.iterations.push_back(*it);
+        return ResetAfterLimitChange(step) ? Next::kIterate : Next::kFailed;
+      }
+      it->event = VrEvent::kConverged;
+      trace_.iterations.push_back(*it);
+      return Next::kConverged;
+    }
+    AdaptToSlowConvergence(step);
+  }
+  trace_.iterations.push_back(*it);
+  return Next::kIterate;
+}
+
+void ViscousRelaxation::AdaptToSlowConvergence(int step) {
+  const NormHistory& measure = vrs_ ? velocities_ : residuals_;
+  if (velocities_.size() < 4 || residuals_.size() < 3 ||
+      !(measure.Back(0) > kVrSlowFactor * measure.Back(2))) {
+    return;
+  }
+  summary_.messages.push_back("SLOW CONVERGENCE ON STEP " + std::to_string(step) +
+                              " LAST FOUR VELOCITY NORMS " + velocities_.Last(4) +
+                              " LAST RESIDUAL NORMS " + residuals_.Last(3));
+  if (measure.Back(2) > measure.Back(1) && measure.Back(1) > measure.Back(0)) {
+    mu_ /= kVrDampingFactor;
+    summary_.messages.push_back("NEW DAMPING = " + Num(mu_));
+  } else {
+    h_ *= kVrStepFactor;
+    summary_.messages.push_back("NEW STEP SIZE = " + Num(h_));
+  }
+  velocities_.Clear();
+  residuals_.Clear();
+}
+
 }  // namespace
 
 int VrTrace::Count(VrEvent event) const {
@@ -190,338 +623,8 @@ StaticResult SolveViscousRelaxation(StaticProblem& problem, const StaticOptions&
 StaticResult SolveViscousRelaxation(StaticProblem& problem, const StaticOptions& options,
                                     VrTrace* trace_out) {
   VrTrace local_trace;
-  VrTrace& trace = trace_out != nullptr ? *trace_out : local_trace;
-  trace = VrTrace{};
-  StaticResult result;
-  Summary& summary = result.summary;
-  summary.status = SolveStatus::kFailed;
-
-  const bool vrs = options.method == SolutionMethod::kVrs;
-  // SEADYN's reader could not tell a blank word from 0: DALPHA = 0, DBETA = 0 and DMU = 0 take
-  // the VR defaults (1.0, 1.0, 0.001).
-  const double alpha = options.dalpha == 0.0 ? 1.0 : options.dalpha;
-  double h = options.dbeta == 0.0 ? 1.0 : options.dbeta;
-  double mu = options.dmu_given && options.dmu != 0.0 ? options.dmu : kVrDefaultDamping;
-  const double rerr = std::abs(options.rerr);
-  const double derr = std::abs(options.derr);
-  const int konvrt = std::max(options.konvrt, 0);
-
-  const model::Model& model = problem.model();
-  const model::State& start = problem.start_state();
-  const int n = problem.component_count();
-
-  Eigen::VectorXd x = problem.start_positions();
-  Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
-  std::string why;
-  const auto finish = [&](double lambda, const Eigen::VectorXd& xf, const Eigen::VectorXd& rf) {
-    AppendFrame(problem, lambda, xf, rf, &result.frames);
-    result.state = problem.MakeState(lambda, xf);
-    result.reactions = problem.Reactions(rf);
-    trace.final_damping = mu;
-    trace.final_step_size = h;
-    return std::move(result);
-  };
-
-  const double lambda0 = problem.start_load_factor();  // a continued SAO's λ0 (else 0)
-  if (!problem.Residual(lambda0, x, &r, &why)) {
-    Fail(why, &summary);
-    r.setZero();
-    return finish(lambda0, x, r);
-  }
-  AppendFrame(problem, lambda0, x, r, &result.frames);
-  if (!CheckOptions(problem, options, alpha, h, &summary)) return finish(lambda0, x, r);
-  const double load_scale = problem.load_scale();
-
-  SparseMatrix k = problem.MakeTangentMatrix();
-  k.makeCompressed();
-  SparseSolver solver;
-  solver.Analyze(k);
-  // Where each diagonal term is in k's value array (the pattern holds every diagonal).
-  std::vector<int> diagonal_slot(static_cast<std::size_t>(n), -1);
-  for (int c = 0; c < n; ++c) {
-    for (int p = k.outerIndexPtr()[c]; p < k.outerIndexPtr()[c + 1]; ++p) {
-      if (k.innerIndexPtr()[p] == c) diagonal_slot[static_cast<std::size_t>(c)] = p;
-    }
-    if (diagonal_slot[static_cast<std::size_t>(c)] < 0) {
-      Fail("internal error: the tangent pattern has no diagonal term for row " +
-               std::to_string(c + 1),
-           &summary);
-      return finish(lambda0, x, r);
-    }
-  }
-
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(n);  // pseudo-velocity (free components)
-  Eigen::VectorXd v_trial = v, x_base = x, x_trial = x, dx = v, b = v, f = v, d = v;
-  Eigen::VectorXd r_base = v, r_trial = v;
-  Eigen::VectorXd r_tilde = r;  // VRS: the linearised residual at (λ, x)
-  MaskConstrained(problem.dofs(), &r_tilde);
-  Eigen::VectorXd x_best = x, r_best = r;
-  bool have_best = false;
-  double best_residual = std::numeric_limits<double>::infinity();
-  double best_velocity = std::numeric_limits<double>::infinity();
-
-  const std::vector<double> schedule = LoadSchedule(options.steps, options.startup_substeps);
-  std::size_t next_load = 0;
-  double lambda = lambda0;
-  // A continued SAO resumes with the steps after λ0, past its first step.
-  while (next_load + 1 < schedule.size() && schedule[next_load] <= lambda0 + 1e-12) ++next_load;
-  bool first_step = lambda0 == 0.0;
-  int failures = 0;  // rejections and restarts since the last progress
-  NormHistory velocities, residuals;
-  OutputSchedule output(options.print_steps, 1.0 / std::max(options.steps, 1));
-  output.set_last(lambda0);
-  const int limit_cap = 2 * static_cast<int>(model.limit_locations.size()) + 4;
-  int limit_changes = 0;
-  bool converged = false;
-  bool failed = false;
-  double last_residual = 0.0, last_velocity = 0.0;
-
-  // Rejection: counts against KONVRT, then more damping. False when the solution is given up.
-  const auto reject = [&](VrIteration* it, VrEvent event) {
-    it->event = event;
-    trace.iterations.push_back(*it);
-    ++failures;
-    if (failures > konvrt) return false;
-    mu = mu < 1e-8 ? 0.001 : mu * kVrDampingFactor;
-    if (!(mu <= kVrMaxDamping)) return false;
-    summary.messages.push_back("NEW DAMPING = " + Num(mu));
-    return true;
-  };
-  // After a change of the active set: the residual, velocities, histories start afresh.
-  // False (with its message) when the solution must stop.
-  const auto reset_after_limit_change = [&](int step) {
-    if (!problem.Residual(lambda, x, &r, &why)) {
-      summary.messages.push_back(why);
-      return false;
-    }
-    MaskConstrained(problem.dofs(), &v);
-    r_tilde = r;
-    MaskConstrained(problem.dofs(), &r_tilde);
-    velocities.Clear();
-    residuals.Clear();
-    have_best = false;
-    best_residual = std::numeric_limits<double>::infinity();
-    best_velocity = std::numeric_limits<double>::infinity();
-    if (++limit_changes <= limit_cap) return true;
-    summary.messages.push_back("LIMIT CONDITIONS DID NOT SETTLE: " + std::to_string(limit_changes) +
-                               " CHANGES BY STEP " + std::to_string(step));
-    return false;
-  };
-  trace.iterations.reserve(static_cast<std::size_t>(options.lmiter) + schedule.size() + 16);
-
-  while (!converged && !failed) {
-    const double target = next_load < schedule.size() ? schedule[next_load] : 1.0;
-    const bool full = target >= 1.0;
-    const int step = trace.accepted_steps + 1;
-    if (full) {
-      if (trace.full_load_steps >= options.lmiter) {
-        summary.messages.push_back("VR ITERATION LIMIT " + std::to_string(options.lmiter) +
-                                   " REACHED ON STEP " + std::to_string(step) + ", RESIDUAL NORM " +
-                                   Num(last_residual) + " VELOCITY NORM " + Num(last_velocity));
-        failed = true;
-        break;
-      }
-      ++trace.full_load_steps;
-    }
-    ++summary.iterations;
-    VrIteration it;
-    it.iteration = summary.iterations;
-    it.step = step;
-    it.load_factor = target;
-    it.damping = mu;
-    it.step_size = h;
-    const DofMap& dofs = problem.dofs();
-
-    // The start of the step: the prescribed components at the new λ, the residual there.
-    x_base = x;
-    problem.ApplyPrescribed(target, &x_base);
-    if (target == lambda && x_base == x) {
-      r_base = r;
-    } else if (!problem.Residual(target, x_base, &r_base, &why)) {
-      summary.messages.push_back(why);
-      failed = !reject(&it, VrEvent::kNotFinite);
-      continue;
-    }
-
-    // The damped matrix K + C/(αh) and the right-hand side.
-    TangentOptions tangent_options;
-    tangent_options.dummy_tensions = first_step;
-    if (!problem.Tangent(target, x_base, tangent_options, &k, &why)) {
-      summary.messages.push_back(why);
-      failed = !reject(&it, VrEvent::kNotFinite);
-      continue;
-    }
-    NodeDamping(k, diagonal_slot, dofs, &d);
-    const double coefficient = mu / (alpha * h);
-    double* values = k.valuePtr();
-    const double memory = (1.0 - alpha) / alpha * mu;
-    for (int c = 0; c < n; ++c) {
-      if (!dofs.is_free(c)) {
-        f[c] = 0.0;
-        b[c] = 0.0;
-        continue;
-      }
-      values[diagonal_slot[static_cast<std::size_t>(c)]] += coefficient * d[c];
-      f[c] = vrs ? r_tilde[c] + (r_base[c] - r[c]) : r_base[c];
-      b[c] = f[c] + memory * d[c] * v[c];
-    }
-    const FactorResult factor = solver.Factorize(k);
-    if (!factor.ok()) {
-      summary.messages.push_back(DecompositionFailedMessage(factor.component));
-      failed = !reject(&it, VrEvent::kSingular);
-      continue;
-    }
-    if (!solver.Solve(b, &dx)) {
-      failed = !reject(&it, VrEvent::kNotFinite);
-      continue;
-    }
-    MaskConstrained(dofs, &dx);
-    x_trial = x_base + dx;
-    for (int c = 0; c < n; ++c) {
-      v_trial[c] = dofs.is_free(c) ? (dx[c] / h - (1.0 - alpha) * v[c]) / alpha : 0.0;
-    }
-
-    int element = -1;
-    const double strain = MaxStrain(model, start, x_trial, &element);
-    if (!(strain <= kVrExcessiveStrain)) {
-      summary.messages.push_back("EXCESSIVE STRAIN ON ELEMENT " + std::to_string(element + 1) +
-                                 " ON STEP " + std::to_string(step) + ", " + Num(strain));
-      failed = !reject(&it, VrEvent::kExcessiveStrain);
-      continue;
-    }
-    if (!problem.Residual(target, x_trial, &r_trial, &why)) {
-      summary.messages.push_back(why);
-      failed = !reject(&it, VrEvent::kNotFinite);
-      continue;
-    }
-    const double rnorm =
-        ResidualNorm(dofs, r_trial, options.rerr, problem.LastMaxTension(), load_scale);
-    const double vnorm = Rms(dofs, v_trial);
-    const double dnorm = Rms(dofs, dx);
-    it.residual_norm = rnorm;
-    it.velocity_norm = vnorm;
-    it.displacement_norm = dnorm;
-    if (!std::isfinite(rnorm) || !std::isfinite(vnorm) || !std::isfinite(dnorm)) {
-      it.residual_norm = it.velocity_norm = it.displacement_norm = 0.0;
-      failed = !reject(&it, VrEvent::kNotFinite);
-      continue;
-    }
-
-    if (full && velocities.size() > 0 && velocities.Back() > 0.0 &&
-        vnorm > kVrVelocityGrowth * velocities.Back()) {
-      summary.messages.push_back("INCREASING VELOCITY NORM ON STEP " + std::to_string(step) +
-                                 " NORM VALUES " + velocities.Last(3) + " " + Num(vnorm) +
-                                 " REPEAT STEP");
-      failed = !reject(&it, VrEvent::kVelocityIncrease);
-      continue;
-    }
-    if (full && !vrs && residuals.size() >= 2 && residuals.Back(1) < residuals.Back(0) &&
-        residuals.Back(0) < rnorm) {
-      summary.messages.push_back("INCREASING RESIDUAL NORM ON STEP " + std::to_string(step) +
-                                 " LAST THREE RESIDUAL NORMS " + residuals.Last(2) + " " +
-                                 Num(rnorm));
-      failed = !reject(&it, VrEvent::kResidualIncrease);
-      if (!failed && have_best) {
-        x = x_best;
-        r = r_best;
-        v.setZero();
-        velocities.Clear();
-        residuals.Clear();
-      }
-      continue;
-    }
-
-    // Accept the step.
-    if (vrs) {
-      for (int c = 0; c < n; ++c) {
-        r_tilde[c] = dofs.is_free(c) ? f[c] - b[c] + coefficient * d[c] * dx[c] : 0.0;
-      }
-    }
-    x = x_trial;
-    v = v_trial;
-    r = r_trial;
-    lambda = target;
-    first_step = false;
-    ++trace.accepted_steps;
-    last_residual = rnorm;
-    last_velocity = vnorm;
-    velocities.Push(vnorm);
-    if (next_load < schedule.size()) ++next_load;
-    if (!full) {
-      failures = 0;
-      if (output.Due(lambda)) AppendFrame(problem, lambda, x, r, &result.frames);
-    } else {
-      residuals.Push(rnorm);
-      if (vrs ? vnorm < best_velocity : rnorm < best_residual) failures = 0;
-      best_velocity = std::min(best_velocity, vnorm);
-      if (rnorm < best_residual) {
-        best_residual = rnorm;
-        x_best = x;
-        r_best = r;
-        have_best = true;
-      }
-    }
-
-    // Limits imposed by the step.
-    if (problem.ImposeLimits(&x).any()) {
-      it.event = VrEvent::kAccepted;
-      trace.iterations.push_back(it);
-      if (!reset_after_limit_change(step)) failed = true;
-      continue;
-    }
-
-    if (full) {
-      const bool small_motion = dnorm <= derr && vnorm <= derr;
-      const bool done = vrs ? small_motion
-                            : (rnorm <= rerr && small_motion) || rnorm <= kVrVeryLowResidual * rerr;
-      if (done) {
-        if (problem.ReleaseLimits(r).any()) {
-          it.event = VrEvent::kAccepted;
-          trace.iterations.push_back(it);
-          if (!reset_after_limit_change(step)) failed = true;
-          continue;
-        }
-        it.event = VrEvent::kConverged;
-        trace.iterations.push_back(it);
-        converged = true;
-        break;
-      }
-      const NormHistory& measure = vrs ? velocities : residuals;
-      if (velocities.size() >= 4 && residuals.size() >= 3 &&
-          measure.Back(0) > kVrSlowFactor * measure.Back(2)) {
-        summary.messages.push_back("SLOW CONVERGENCE ON STEP " + std::to_string(step) +
-                                   " LAST FOUR VELOCITY NORMS " + velocities.Last(4) +
-                                   " LAST RESIDUAL NORMS " + residuals.Last(3));
-        if (measure.Back(2) > measure.Back(1) && measure.Back(1) > measure.Back(0)) {
-          mu /= kVrDampingFactor;
-          summary.messages.push_back("NEW DAMPING = " + Num(mu));
-        } else {
-          h *= kVrStepFactor;
-          summary.messages.push_back("NEW STEP SIZE = " + Num(h));
-        }
-        velocities.Clear();
-        residuals.Clear();
-      }
-    }
-    it.event = VrEvent::kAccepted;
-    trace.iterations.push_back(it);
-  }
-
-  if (converged) {
-    summary.status = SolveStatus::kConverged;
-    summary.residual = last_residual;
-    return finish(lambda, x, r);
-  }
-  summary.messages.push_back("FAILURE IN VISCOUS RELAXATION SOLUTION");
-  summary.status = SolveStatus::kFailed;
-  if (have_best && !vrs) {
-    x = x_best;
-    r = r_best;
-  }
-  summary.residual =
-      ResidualNorm(problem.dofs(), r, options.rerr, problem.MaxTension(x), load_scale);
-  if (!std::isfinite(summary.residual)) summary.residual = 0.0;
-  return finish(lambda, x, r);
+  ViscousRelaxation run(problem, options, trace_out != nullptr ? trace_out : &local_trace);
+  return run.Run();
 }
 
 }  // namespace seadyn::solve
