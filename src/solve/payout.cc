@@ -391,6 +391,305 @@ Payout::Payout(Payout&&) noexcept = default;
 Payout& Payout::operator=(Payout&&) noexcept = default;
 Payout::~Payout() = default;
 
+/// Reads and checks the PAYO records of an SAO into payout ends (Payout::Create): every
+/// error is reported (record, word), an end with errors is left out.
+class Payout::EndReader {
+ public:
+  EndReader(const model::Model& model, const deck::Sao& sao, const model::State& start,
+            const physics::UserModels* user, SetupErrors* errors, Payout* result)
+      : model_(model),
+        sao_(sao),
+        start_(start),
+        user_(user),
+        errors_(*errors),
+        result_(*result),
+        nn_(model.node_count()),
+        ne_(model.element_count()),
+        element_owner_(U(ne_), -1),
+        node_owner_(U(nn_), -1) {}
+
+  /// The end of PAYO record k (into `*end`; errors reported).
+  void Read(std::size_t k, End* end);
+  /// A PAYV TFUN is a user model.
+  bool needs_user() const { return needs_user_; }
+
+ private:
+  bool ReadWords();
+  void ReadTimeFunction(End* end);
+  bool CheckPayoutNodeAndElement(int p, int e);
+  void ReadGrowthReserve(int p);
+  void ReadReelInChain(int p, int e, End* end);
+  void ClaimElement(int e, int word, const char* name);
+  void ClaimNode(int n, int word, const char* name);
+
+  const model::Model& model_;
+  const deck::Sao& sao_;
+  const model::State& start_;
+  const physics::UserModels* user_;
+  SetupErrors& errors_;
+  Payout& result_;
+  const int nn_, ne_;
+  std::vector<int> element_owner_;  // end index claiming each element
+  std::vector<int> node_owner_;
+  bool needs_user_ = false;
+  // The record being read.
+  const deck::PayoRecord* rec_ = nullptr;
+  std::string label_;
+  int end_index_ = 0;
+};
+
+void Payout::EndReader::ClaimElement(int e, int word, const char* name) {
+  if (element_owner_[U(e)] >= 0 && element_owner_[U(e)] != end_index_) {
+    errors_.Word(
+        rec_->raw, label_, word, name,
+        ElementName(e) + " belongs to PAYO record " + Num(element_owner_[U(e)] + 1) + " as well");
+  }
+  element_owner_[U(e)] = end_index_;
+}
+
+void Payout::EndReader::ClaimNode(int n, int word, const char* name) {
+  if (node_owner_[U(n)] >= 0 && node_owner_[U(n)] != end_index_) {
+    errors_.Word(
+        rec_->raw, label_, word, name,
+        NodeName(n) + " belongs to PAYO record " + Num(node_owner_[U(n)] + 1) + " as well");
+  }
+  node_owner_[U(n)] = end_index_;
+}
+
+void Payout::EndReader::Read(std::size_t k, End* end) {
+  const deck::PayoRecord& rec = sao_.payo[k];
+  rec_ = &rec;
+  label_ = result_.sao_label_ + ", " + deck::RecordLabel("PAYO", int(k) + 1);
+  end_index_ = static_cast<int>(k);
+  end->label = label_;
+  end->base_rate = rec.rate;
+  end->amaxl = rec.mitosis_length;
+  end->increment = rec.element_increment;
+  end->grow_declared = rec.grow;
+  end->growth_available = rec.grow;
+  const int p = rec.node - 1;
+  const int e = rec.element - 1;
+  const bool defined = ReadWords();
+  ReadTimeFunction(end);
+  if (!defined) return;
+  ClaimNode(p, 2, "JOP");
+  ClaimElement(e, 3, "JPELT");
+  if (!CheckPayoutNodeAndElement(p, e)) return;
+  end->payout_node = p;
+  end->payout_element = e;
+  end->start_l0 = start_.unstretched_lengths[e];
+  end->entry_l0 = end->start_l0;
+  if (!(end->start_l0 > 0.0)) {
+    errors_.Word(rec.raw, label_, 3, "JPELT",
+                 ElementName(e) + " has unstretched length " + Fmt(end->start_l0) +
+                     ": the payout element needs a positive length");
+  }
+  ReadGrowthReserve(p);
+  ReadReelInChain(p, e, end);
+  end->line_length = end->LineLength(start_);
+}
+
+bool Payout::EndReader::ReadWords() {
+  // Words 2-8; false when the node or element is undefined or NELPOI is 0.
+  const deck::PayoRecord& rec = *rec_;
+  bool ok = true;
+  if (rec.node < 1 || rec.node > nn_) {
+    errors_.Word(
+        rec.raw, label_, 2, "JOP",
+        "node " + Num(rec.node) + " is not defined (PROB declares " + Num(nn_) + " nodes)");
+    ok = false;
+  }
+  if (rec.element < 1 || rec.element > ne_) {
+    errors_.Word(rec.raw, label_, 3, "JPELT",
+                 "element " + Num(rec.element) + " is not defined (PROB declares " + Num(ne_) +
+                     " elements)");
+    ok = false;
+  }
+  if (!std::isfinite(rec.rate)) {
+    errors_.Word(rec.raw, label_, 4, "PAYV", "the payout rate is not finite");
+  }
+  if (!(rec.mitosis_length >= 0.0) || !std::isfinite(rec.mitosis_length)) {
+    errors_.Word(rec.raw, label_, 5, "AMAXL",
+                 "expected a mitosis length >= 0, found " + Fmt(rec.mitosis_length));
+  }
+  if (rec.grow < 0) {
+    errors_.Word(rec.raw, label_, 6, "NGROW", "expected a count >= 0, found " + Num(rec.grow));
+  }
+  if (rec.shrink < 0) {
+    errors_.Word(rec.raw, label_, 7, "NSHRINK", "expected a count >= 0, found " + Num(rec.shrink));
+  }
+  if (rec.element_increment == 0 && (rec.grow > 0 || rec.shrink > 0)) {
+    errors_.Word(rec.raw, label_, 8, "NELPOI", "the element increment must not be 0");
+    ok = false;
+  }
+  return ok;
+}
+
+void Payout::EndReader::ReadTimeFunction(End* end) {
+  const deck::PayoRecord& rec = *rec_;
+  if (rec.time_function <= 0) return;
+  const int index = model_.FindTimeFunction(rec.time_function);
+  if (index < 0) {
+    errors_.Word(rec.raw, label_, 9, "NPOVRY",
+                 "time function " + Num(rec.time_function) + " is not defined by a TFUN record");
+    return;
+  }
+  const model::TimeFunction& f = model_.time_functions[U(index)];
+  std::string why;
+  if (!physics::CheckTimeFunction(f, user_, &why)) {
+    errors_.Word(rec.raw, label_, 9, "NPOVRY", why);
+    return;
+  }
+  if (f.code < 0) needs_user_ = true;
+  end->tfun = static_cast<int>(result_.time_functions_.size());
+  result_.time_functions_.push_back(f);
+}
+
+bool Payout::EndReader::CheckPayoutNodeAndElement(int p, int e) {
+  const deck::PayoRecord& rec = *rec_;
+  // 7.1.11 note 4: payout only at fixed or moved nodes, all three components.
+  const deck::MoveRecord* move = nullptr;
+  for (const deck::MoveRecord& m : sao_.move) {
+    if (m.node == rec.node) move = &m;
+  }
+  for (int j = 0; j < 3; ++j) {
+    const bool moved = move != nullptr && move->components[U(j)].motion != deck::MotionCode::kNone;
+    if (start_.fixity[U(3 * p + j)] == Constraint::kFree && !moved) {
+      errors_.Word(rec.raw, label_, 2, "JOP",
+                   NodeName(p) + " is free in " + DirectionName(j) +
+                       " and not moved by a MOVE record: payout can occur only at fixed "
+                       "or moved nodes (7.1.11 note 4)");
+      break;
+    }
+  }
+  bool ok = true;
+  if (!start_.active[U(e)]) {
+    errors_.Word(rec.raw, label_, 3, "JPELT",
+                 ElementName(e) +
+                     " is inactive (zero length): the payout element must be "
+                     "active");
+    ok = false;
+  }
+  const int inner = OtherEnd(model_, e, p);
+  if (inner < 0 || inner == p) {
+    const model::Element& el = model_.elements[U(e)];
+    errors_.Word(rec.raw, label_, 3, "JPELT",
+                 ElementName(e) + " does not end at payout node " + Num(rec.node) +
+                     " (it joins nodes " + Num(el.nodes[0].number) + " and " +
+                     Num(el.nodes[1].number) + ")");
+    ok = false;
+  }
+  return ok;
+}
+
+void Payout::EndReader::ReadGrowthReserve(int p) {
+  // JPELT + k NELPOI, each joining the payout node before it to a reserved node (7.1.11
+  // note 2).
+  const deck::PayoRecord& rec = *rec_;
+  int previous_node = p;
+  for (int g = 1; g <= rec.grow; ++g) {
+    const int number = rec.element + g * rec.element_increment;
+    const std::string which = " (JPELT " + Num(rec.element) + " + " + Num(g) + " x NELPOI " +
+                              Num(rec.element_increment) + ", reserved for growth)";
+    if (number < 1 || number > ne_) {
+      errors_.Word(rec.raw, label_, 6, "NGROW",
+                   "element " + Num(number) + which + " is not defined (PROB declares " + Num(ne_) +
+                       " elements)");
+      return;
+    }
+    const int r = number - 1;
+    ClaimElement(r, 6, "NGROW");
+    if (start_.active[U(r)]) {
+      errors_.Word(rec.raw, label_, 6, "NGROW",
+                   ElementName(r) + which +
+                       " is active: elements reserved for payout start inactive, their "
+                       "nodes at the payout node's position (7.1.11 note 2)");
+      return;
+    }
+    const int q = OtherEnd(model_, r, previous_node);
+    if (q < 0 || q == previous_node) {
+      const model::Element& el = model_.elements[U(r)];
+      errors_.Word(rec.raw, label_, 6, "NGROW",
+                   ElementName(r) + which + " does not join " + NodeName(previous_node) +
+                       " (the payout node when it enters; it joins nodes " +
+                       Num(el.nodes[0].number) + " and " + Num(el.nodes[1].number) + ")");
+      return;
+    }
+    ClaimNode(q, 6, "NGROW");
+    for (int j = 0; j < 3; ++j) {
+      if (start_.fixity[U(3 * q + j)] == Constraint::kFree ||
+          start_.fixity[U(3 * q + j)] == Constraint::kSlave) {
+        errors_.Word(rec.raw, label_, 6, "NGROW",
+                     NodeName(q) + " of reserved " + ElementName(r) +
+                         " has no constraint "
+                         "code in " +
+                         DirectionName(j) +
+                         ": nodes reserved for payout need code 1, 2 or 3 in every "
+                         "component (7.1.11 note 2)");
+        return;
+      }
+    }
+    previous_node = q;
+  }
+}
+
+void Payout::EndReader::ReadReelInChain(int p, int e, End* end) {
+  // The elements for reel-in: JPELT − k NELPOI, sequentially connected (note 3).
+  const deck::PayoRecord& rec = *rec_;
+  std::vector<End::Link> behind;
+  int inner_node = OtherEnd(model_, e, p);
+  int outer_element = e;
+  for (int s = 1; s <= rec.shrink; ++s) {
+    const int number = rec.element - s * rec.element_increment;
+    const std::string which = " (JPELT " + Num(rec.element) + " - " + Num(s) + " x NELPOI " +
+                              Num(rec.element_increment) + ", for reel-in)";
+    if (number < 1 || number > ne_) {
+      errors_.Word(rec.raw, label_, 7, "NSHRINK",
+                   "element " + Num(number) + which + " is not defined (PROB declares " + Num(ne_) +
+                       " elements)");
+      break;
+    }
+    const int f = number - 1;
+    ClaimElement(f, 7, "NSHRINK");
+    if (!start_.active[U(f)]) {
+      errors_.Word(rec.raw, label_, 7, "NSHRINK",
+                   ElementName(f) + which +
+                       " is inactive: the elements for reel-in must be active portions of "
+                       "the structure (7.1.11 note 3)");
+      break;
+    }
+    const int b = OtherEnd(model_, f, inner_node);
+    if (b < 0 || b == inner_node) {
+      errors_.Word(rec.raw, label_, 7, "NSHRINK",
+                   ElementName(f) + which + " does not join " + NodeName(inner_node) + " of " +
+                       ElementName(outer_element) +
+                       ": the elements for reel-in must be connected in sequence to the "
+                       "reel-in point (7.1.11 note 3)");
+      break;
+    }
+    int others = 0;
+    for (int x = 0; x < ne_; ++x) {
+      if (x == f || x == outer_element || !start_.active[U(x)]) continue;
+      if (OtherEnd(model_, x, inner_node) >= 0) ++others;
+    }
+    if (others > 0) {
+      errors_.Word(rec.raw, label_, 7, "NSHRINK",
+                   NodeName(inner_node) + " between " + ElementName(f) + " and " +
+                       ElementName(outer_element) + " has " + Num(others) + " more active element" +
+                       (others == 1 ? "" : "s") +
+                       ": the elements for reel-in must be connected without branches "
+                       "(7.1.11 note 3)");
+      break;
+    }
+    ClaimNode(inner_node, 7, "NSHRINK");
+    behind.push_back({f, ChainEntry::kStart, -1});
+    outer_element = f;
+    inner_node = b;
+  }
+  for (auto it = behind.rbegin(); it != behind.rend(); ++it) end->chain.push_back(*it);
+  end->chain.push_back({e, ChainEntry::kStart, -1});
+}
+
 std::optional<Payout> Payout::Create(const model::Model& model, const deck::Sao& sao,
                                      const StaticContext& context, const model::State& start,
                                      const PayoutOptions& options, Summary* failure) {
@@ -411,246 +710,16 @@ std::optional<Payout> Payout::Create(const model::Model& model, const deck::Sao&
     errors.General(result.sao_label_ + ": the start state does not match the model's sizes");
     return std::nullopt;
   }
-  const int nn = model.node_count();
-  const int ne = model.element_count();
   const physics::UserModels* user =
       context.user_models != nullptr ? context.user_models : model.user_models.get();
-  bool needs_user = false;
-  std::vector<int> element_owner(U(ne), -1);  // end index claiming each element
-  std::vector<int> node_owner(U(nn), -1);
-
+  EndReader reader(model, sao, start, user, &errors, &result);
   for (std::size_t k = 0; k < sao.payo.size(); ++k) {
-    const deck::PayoRecord& rec = sao.payo[k];
-    const std::string label = result.sao_label_ + ", " + deck::RecordLabel("PAYO", int(k) + 1);
-    const int end_index = static_cast<int>(k);
-    const int before = static_cast<int>(summary->messages.size());
-    auto claim_element = [&](int e, int word, const char* name) {
-      if (element_owner[U(e)] >= 0 && element_owner[U(e)] != end_index) {
-        errors.Word(rec.raw, label, word, name,
-                    ElementName(e) + " belongs to PAYO record " + Num(element_owner[U(e)] + 1) +
-                        " as well");
-      }
-      element_owner[U(e)] = end_index;
-    };
-    auto claim_node = [&](int n, int word, const char* name) {
-      if (node_owner[U(n)] >= 0 && node_owner[U(n)] != end_index) {
-        errors.Word(
-            rec.raw, label, word, name,
-            NodeName(n) + " belongs to PAYO record " + Num(node_owner[U(n)] + 1) + " as well");
-      }
-      node_owner[U(n)] = end_index;
-    };
-
+    const std::size_t before = summary->messages.size();
     End end;
-    end.label = label;
-    end.base_rate = rec.rate;
-    end.amaxl = rec.mitosis_length;
-    end.increment = rec.element_increment;
-    end.grow_declared = rec.grow;
-    end.growth_available = rec.grow;
-    const int p = rec.node - 1;
-    const int e = rec.element - 1;
-    bool ok = true;
-    if (p < 0 || p >= nn) {
-      errors.Word(
-          rec.raw, label, 2, "JOP",
-          "node " + Num(rec.node) + " is not defined (PROB declares " + Num(nn) + " nodes)");
-      ok = false;
-    }
-    if (e < 0 || e >= ne) {
-      errors.Word(rec.raw, label, 3, "JPELT",
-                  "element " + Num(rec.element) + " is not defined (PROB declares " + Num(ne) +
-                      " elements)");
-      ok = false;
-    }
-    if (!std::isfinite(rec.rate)) {
-      errors.Word(rec.raw, label, 4, "PAYV", "the payout rate is not finite");
-    }
-    if (!(rec.mitosis_length >= 0.0) || !std::isfinite(rec.mitosis_length)) {
-      errors.Word(rec.raw, label, 5, "AMAXL",
-                  "expected a mitosis length >= 0, found " + Fmt(rec.mitosis_length));
-    }
-    if (rec.grow < 0) {
-      errors.Word(rec.raw, label, 6, "NGROW", "expected a count >= 0, found " + Num(rec.grow));
-    }
-    if (rec.shrink < 0) {
-      errors.Word(rec.raw, label, 7, "NSHRINK", "expected a count >= 0, found " + Num(rec.shrink));
-    }
-    if (rec.element_increment == 0 && (rec.grow > 0 || rec.shrink > 0)) {
-      errors.Word(rec.raw, label, 8, "NELPOI", "the element increment must not be 0");
-      ok = false;
-    }
-    if (rec.time_function > 0) {
-      const int index = model.FindTimeFunction(rec.time_function);
-      if (index < 0) {
-        errors.Word(rec.raw, label, 9, "NPOVRY",
-                    "time function " + Num(rec.time_function) + " is not defined by a TFUN record");
-      } else {
-        const model::TimeFunction& f = model.time_functions[U(index)];
-        if (!physics::CheckTimeFunction(f, user, &why)) {
-          errors.Word(rec.raw, label, 9, "NPOVRY", why);
-        } else {
-          if (f.code < 0) needs_user = true;
-          end.tfun = static_cast<int>(result.time_functions_.size());
-          result.time_functions_.push_back(f);
-        }
-      }
-    }
-    if (ok) {
-      claim_node(p, 2, "JOP");
-      claim_element(e, 3, "JPELT");
-      // 7.1.11 note 4: payout only at fixed or moved nodes, all three components.
-      const deck::MoveRecord* move = nullptr;
-      for (const deck::MoveRecord& m : sao.move) {
-        if (m.node == rec.node) move = &m;
-      }
-      for (int j = 0; j < 3; ++j) {
-        const bool moved =
-            move != nullptr && move->components[U(j)].motion != deck::MotionCode::kNone;
-        if (start.fixity[U(3 * p + j)] == Constraint::kFree && !moved) {
-          errors.Word(rec.raw, label, 2, "JOP",
-                      NodeName(p) + " is free in " + DirectionName(j) +
-                          " and not moved by a MOVE record: payout can occur only at fixed "
-                          "or moved nodes (7.1.11 note 4)");
-          break;
-        }
-      }
-      if (!start.active[U(e)]) {
-        errors.Word(rec.raw, label, 3, "JPELT",
-                    ElementName(e) +
-                        " is inactive (zero length): the payout element must be "
-                        "active");
-        ok = false;
-      }
-      const int inner = OtherEnd(model, e, p);
-      if (inner < 0 || inner == p) {
-        const model::Element& el = model.elements[U(e)];
-        errors.Word(rec.raw, label, 3, "JPELT",
-                    ElementName(e) + " does not end at payout node " + Num(rec.node) +
-                        " (it joins nodes " + Num(el.nodes[0].number) + " and " +
-                        Num(el.nodes[1].number) + ")");
-        ok = false;
-      }
-      if (ok) {
-        end.payout_node = p;
-        end.payout_element = e;
-        end.start_l0 = start.unstretched_lengths[e];
-        end.entry_l0 = end.start_l0;
-        if (!(end.start_l0 > 0.0)) {
-          errors.Word(rec.raw, label, 3, "JPELT",
-                      ElementName(e) + " has unstretched length " + Fmt(end.start_l0) +
-                          ": the payout element needs a positive length");
-        }
-        // The growth reserve: JPELT + k NELPOI, each joining the payout node before it to
-        // a reserved node (7.1.11 note 2).
-        int previous_node = p;
-        for (int g = 1; g <= rec.grow; ++g) {
-          const int number = rec.element + g * rec.element_increment;
-          const std::string which = " (JPELT " + Num(rec.element) + " + " + Num(g) + " x NELPOI " +
-                                    Num(rec.element_increment) + ", reserved for growth)";
-          if (number < 1 || number > ne) {
-            errors.Word(rec.raw, label, 6, "NGROW",
-                        "element " + Num(number) + which + " is not defined (PROB declares " +
-                            Num(ne) + " elements)");
-            break;
-          }
-          const int r = number - 1;
-          claim_element(r, 6, "NGROW");
-          if (start.active[U(r)]) {
-            errors.Word(rec.raw, label, 6, "NGROW",
-                        ElementName(r) + which +
-                            " is active: elements reserved for payout start inactive, their "
-                            "nodes at the payout node's position (7.1.11 note 2)");
-            break;
-          }
-          const int q = OtherEnd(model, r, previous_node);
-          if (q < 0 || q == previous_node) {
-            const model::Element& el = model.elements[U(r)];
-            errors.Word(rec.raw, label, 6, "NGROW",
-                        ElementName(r) + which + " does not join " + NodeName(previous_node) +
-                            " (the payout node when it enters; it joins nodes " +
-                            Num(el.nodes[0].number) + " and " + Num(el.nodes[1].number) + ")");
-            break;
-          }
-          claim_node(q, 6, "NGROW");
-          bool codes_ok = true;
-          for (int j = 0; j < 3 && codes_ok; ++j) {
-            if (start.fixity[U(3 * q + j)] == Constraint::kFree ||
-                start.fixity[U(3 * q + j)] == Constraint::kSlave) {
-              errors.Word(rec.raw, label, 6, "NGROW",
-                          NodeName(q) + " of reserved " + ElementName(r) +
-                              " has no constraint "
-                              "code in " +
-                              DirectionName(j) +
-                              ": nodes reserved for payout need code 1, 2 or 3 in every "
-                              "component (7.1.11 note 2)");
-              codes_ok = false;
-            }
-          }
-          if (!codes_ok) break;
-          previous_node = q;
-        }
-        // The elements for reel-in: JPELT − k NELPOI, sequentially connected (note 3).
-        std::vector<End::Link> behind;
-        int inner_node = OtherEnd(model, e, p);
-        int outer_element = e;
-        for (int s = 1; s <= rec.shrink; ++s) {
-          const int number = rec.element - s * rec.element_increment;
-          const std::string which = " (JPELT " + Num(rec.element) + " - " + Num(s) + " x NELPOI " +
-                                    Num(rec.element_increment) + ", for reel-in)";
-          if (number < 1 || number > ne) {
-            errors.Word(rec.raw, label, 7, "NSHRINK",
-                        "element " + Num(number) + which + " is not defined (PROB declares " +
-                            Num(ne) + " elements)");
-            break;
-          }
-          const int f = number - 1;
-          claim_element(f, 7, "NSHRINK");
-          if (!start.active[U(f)]) {
-            errors.Word(rec.raw, label, 7, "NSHRINK",
-                        ElementName(f) + which +
-                            " is inactive: the elements for reel-in must be active portions of "
-                            "the structure (7.1.11 note 3)");
-            break;
-          }
-          const int b = OtherEnd(model, f, inner_node);
-          if (b < 0 || b == inner_node) {
-            errors.Word(rec.raw, label, 7, "NSHRINK",
-                        ElementName(f) + which + " does not join " + NodeName(inner_node) + " of " +
-                            ElementName(outer_element) +
-                            ": the elements for reel-in must be connected in sequence to the "
-                            "reel-in point (7.1.11 note 3)");
-            break;
-          }
-          int others = 0;
-          for (int x = 0; x < ne; ++x) {
-            if (x == f || x == outer_element || !start.active[U(x)]) continue;
-            if (OtherEnd(model, x, inner_node) >= 0) ++others;
-          }
-          if (others > 0) {
-            errors.Word(rec.raw, label, 7, "NSHRINK",
-                        NodeName(inner_node) + " between " + ElementName(f) + " and " +
-                            ElementName(outer_element) + " has " + Num(others) +
-                            " more active element" + (others == 1 ? "" : "s") +
-                            ": the elements for reel-in must be connected without branches "
-                            "(7.1.11 note 3)");
-            break;
-          }
-          claim_node(inner_node, 7, "NSHRINK");
-          behind.push_back({f, ChainEntry::kStart, -1});
-          outer_element = f;
-          inner_node = b;
-        }
-        for (auto it = behind.rbegin(); it != behind.rend(); ++it) end.chain.push_back(*it);
-        end.chain.push_back({e, ChainEntry::kStart, -1});
-        end.line_length = end.LineLength(start);
-      }
-    }
-    if (static_cast<int>(summary->messages.size()) == before) {
-      result.ends_.push_back(std::move(end));
-    }
+    reader.Read(k, &end);
+    if (summary->messages.size() == before) result.ends_.push_back(std::move(end));
   }
-  if (needs_user && user != nullptr) {
+  if (reader.needs_user() && user != nullptr) {
     result.evaluator_ = physics::UserModelEvaluator::Create(*user, &why);
     if (result.evaluator_ == nullptr) errors.General(result.sao_label_ + ": " + why);
   }
@@ -839,114 +908,133 @@ bool Payout::Advance(double t0, double t1, model::Model* model, model::State* st
     if (!RateAt(i, t0, &r0, why) || !RateAt(i, t1, &r1, why)) return false;
   }
   for (int i = 0; i < end_count(); ++i) {
-    End& end = ends_[U(i)];
-    double r0 = 0.0;
-    double r1 = 0.0;
-    RateAt(i, t0, &r0);
-    RateAt(i, t1, &r1);
-    const double requested = 0.5 * (r0 + r1) * (t1 - t0);
-    double delta = requested;
-    const double line = end.LineLength(*state);
-    bool stopped = false;  // at a line length stop (max when delta > 0, min when < 0)
-    if (delta > 0.0 && line + delta > end.max_length) {
-      delta = std::max(0.0, end.max_length - line);
-      stopped = true;
-    } else if (delta < 0.0 && line + delta < end.min_length) {
-      delta = std::min(0.0, end.min_length - line);
-      stopped = true;
-    }
-    state->unstretched_lengths[end.payout_element] += delta;
-    end.paid_out += delta;
-    end.last_rate = stopped ? 0.0 : r1;
-    end.last_rate_change = stopped || !(t1 > t0) ? 0.0 : (r1 - r0) / (t1 - t0);
-    bool at_floor = false;
-    double floor = 0.0;
-
-    int events = 0;
-    if (delta > 0.0 && end.amaxl > 0.0) {
-      while (events < kMaxEventsPerAdvance) {
-        const int e = end.payout_element;
-        const double l0 = state->unstretched_lengths[e];
-        const bool reserved = end.growth_available > 0;
-        const bool grow_live = !reserved && (end.live || options_.grow_without_reserve);
-        // Rule A/B of note 1 (the entering element's material: the reserved one, or the
-        // payout element's own for live growth).
-        bool same_material = true;
-        if (reserved) {
-          const int r = e + end.increment;
-          if (r >= 0 && r < model->element_count()) {
-            same_material =
-                model->elements[U(r)].material_index == model->elements[U(e)].material_index;
-          }
-        }
-        const double ref = (end.mitoses == 0 || !same_material) ? end.entry_l0 : end.amaxl;
-        if (!(l0 > (end.amaxl + ref) * (1.0 + kThresholdMargin))) break;
-        if (reserved) {
-          if (!Mitosis(i, t1, model, state, report, why)) return false;
-        } else if (grow_live) {
-          if (!LiveGrowth(i, t1, model, state, report, why)) return false;
-        } else {
-          if (!end.exhausted_reported) {
-            PayoutEvent ev;
-            ev.kind = PayoutEventKind::kReserveExhausted;
-            ev.end = i;
-            ev.time = t1;
-            ev.old_payout_element = ev.new_payout_element = ElementId::FromIndex(e);
-            ev.old_payout_node = ev.new_payout_node = NodeId::FromIndex(end.payout_node);
-            ev.message = end.label + ", word 6 (NGROW): RESERVE EXHAUSTED at T = " + Fmt(t1) +
-                         ": no element is left for growth (NGROW " + Num(end.grow_declared) +
-                         "): " + ElementName(e) + " grows on past the mitosis length (" + Fmt(l0) +
-                         " > " + Fmt(end.amaxl) + " + " + Fmt(ref) + ")";
-            report->events.push_back(std::move(ev));
-            end.exhausted_reported = true;
-          }
-          break;
-        }
-        ++events;
-      }
-    } else if (delta < 0.0 && end.amaxl > 0.0) {
-      while (events < kMaxEventsPerAdvance && end.chain.size() > 1 &&
-             state->unstretched_lengths[end.payout_element] <
-                 options_.reel_in_length_fraction * end.amaxl * (1.0 - kThresholdMargin)) {
-        if (!ReelIn(i, t1, model, state, report, why)) return false;
-        ++events;
-      }
-    }
-    if (delta < 0.0) {
-      floor = options_.min_element_length * (end.amaxl > 0.0 ? end.amaxl : end.start_l0);
-      const int e = end.payout_element;
-      if (state->unstretched_lengths[e] < floor) {
-        end.paid_out += floor - state->unstretched_lengths[e];
-        state->unstretched_lengths[e] = floor;
-        at_floor = true;
-        end.last_rate = 0.0;
-      }
-    }
-    // One kStop event on reaching a stop (the floor's message when both apply).
-    if ((stopped || at_floor) && !end.at_stop) {
-      std::string what;
-      if (at_floor) {
-        what = ElementName(end.payout_element) + " reached its minimum unstretched length " +
-               Fmt(floor) + " and no element is left for reel-in: reel-in held";
-      } else if (requested > 0.0) {
-        what = "the line length reached its maximum " + Fmt(end.max_length) + ": payout held";
-      } else {
-        what = "the line length reached its minimum " + Fmt(end.min_length) + ": reel-in held";
-      }
-      PayoutEvent ev;
-      ev.kind = PayoutEventKind::kStop;
-      ev.end = i;
-      ev.time = t1;
-      ev.old_payout_element = ev.new_payout_element = ElementId::FromIndex(end.payout_element);
-      ev.old_payout_node = ev.new_payout_node = NodeId::FromIndex(end.payout_node);
-      ev.message = end.label + (at_floor && !end.live ? ", word 7 (NSHRINK)" : "") +
-                   ": STOP at T = " + Fmt(t1) + ": " + what;
-      report->events.push_back(std::move(ev));
-    }
-    end.at_stop = stopped || at_floor;
-    end.line_length = end.LineLength(*state);
+    if (!AdvanceEnd(i, t0, t1, model, state, report, why)) return false;
   }
   return true;
+}
+
+bool Payout::AdvanceEnd(int i, double t0, double t1, model::Model* model, model::State* state,
+                        PayoutReport* report, std::string* why) {
+  End& end = ends_[U(i)];
+  double r0 = 0.0;
+  double r1 = 0.0;
+  RateAt(i, t0, &r0);
+  RateAt(i, t1, &r1);
+  const double requested = 0.5 * (r0 + r1) * (t1 - t0);
+  double delta = requested;
+  const double line = end.LineLength(*state);
+  bool stopped = false;  // at a line length stop (max when delta > 0, min when < 0)
+  if (delta > 0.0 && line + delta > end.max_length) {
+    delta = std::max(0.0, end.max_length - line);
+    stopped = true;
+  } else if (delta < 0.0 && line + delta < end.min_length) {
+    delta = std::min(0.0, end.min_length - line);
+    stopped = true;
+  }
+  state->unstretched_lengths[end.payout_element] += delta;
+  end.paid_out += delta;
+  end.last_rate = stopped ? 0.0 : r1;
+  end.last_rate_change = stopped || !(t1 > t0) ? 0.0 : (r1 - r0) / (t1 - t0);
+  if (delta > 0.0 && end.amaxl > 0.0) {
+    if (!GrowthEvents(i, t1, model, state, report, why)) return false;
+  } else if (delta < 0.0 && end.amaxl > 0.0) {
+    int events = 0;
+    while (events < kMaxEventsPerAdvance && end.chain.size() > 1 &&
+           state->unstretched_lengths[end.payout_element] <
+               options_.reel_in_length_fraction * end.amaxl * (1.0 - kThresholdMargin)) {
+      if (!ReelIn(i, t1, model, state, report, why)) return false;
+      ++events;
+    }
+  }
+  bool at_floor = false;
+  double floor = 0.0;
+  if (delta < 0.0) {
+    floor = options_.min_element_length * (end.amaxl > 0.0 ? end.amaxl : end.start_l0);
+    const int e = end.payout_element;
+    if (state->unstretched_lengths[e] < floor) {
+      end.paid_out += floor - state->unstretched_lengths[e];
+      state->unstretched_lengths[e] = floor;
+      at_floor = true;
+      end.last_rate = 0.0;
+    }
+  }
+  // One kStop event on reaching a stop (the floor's message when both apply).
+  if ((stopped || at_floor) && !end.at_stop) ReportStop(i, t1, at_floor, floor, requested, report);
+  end.at_stop = stopped || at_floor;
+  end.line_length = end.LineLength(*state);
+  return true;
+}
+
+bool Payout::GrowthEvents(int i, double t1, model::Model* model, model::State* state,
+                          PayoutReport* report, std::string* why) {
+  End& end = ends_[U(i)];
+  for (int events = 0; events < kMaxEventsPerAdvance; ++events) {
+    const int e = end.payout_element;
+    const double l0 = state->unstretched_lengths[e];
+    const bool reserved = end.growth_available > 0;
+    const bool grow_live = !reserved && (end.live || options_.grow_without_reserve);
+    // Rule A/B of note 1 (the entering element's material: the reserved one, or the payout
+    // element's own for live growth).
+    bool same_material = true;
+    if (reserved) {
+      const int r = e + end.increment;
+      if (r >= 0 && r < model->element_count()) {
+        same_material =
+            model->elements[U(r)].material_index == model->elements[U(e)].material_index;
+      }
+    }
+    const double ref = (end.mitoses == 0 || !same_material) ? end.entry_l0 : end.amaxl;
+    if (!(l0 > (end.amaxl + ref) * (1.0 + kThresholdMargin))) return true;
+    if (reserved) {
+      if (!Mitosis(i, t1, model, state, report, why)) return false;
+    } else if (grow_live) {
+      if (!LiveGrowth(i, t1, model, state, report, why)) return false;
+    } else {
+      if (!end.exhausted_reported) ReportExhausted(i, t1, l0, ref, report);
+      return true;
+    }
+  }
+  return true;
+}
+
+void Payout::ReportExhausted(int i, double t1, double l0, double ref, PayoutReport* report) {
+  End& end = ends_[U(i)];
+  const int e = end.payout_element;
+  PayoutEvent ev;
+  ev.kind = PayoutEventKind::kReserveExhausted;
+  ev.end = i;
+  ev.time = t1;
+  ev.old_payout_element = ev.new_payout_element = ElementId::FromIndex(e);
+  ev.old_payout_node = ev.new_payout_node = NodeId::FromIndex(end.payout_node);
+  ev.message = end.label + ", word 6 (NGROW): RESERVE EXHAUSTED at T = " + Fmt(t1) +
+               ": no element is left for growth (NGROW " + Num(end.grow_declared) +
+               "): " + ElementName(e) + " grows on past the mitosis length (" + Fmt(l0) + " > " +
+               Fmt(end.amaxl) + " + " + Fmt(ref) + ")";
+  report->events.push_back(std::move(ev));
+  end.exhausted_reported = true;
+}
+
+void Payout::ReportStop(int i, double t1, bool at_floor, double floor, double requested,
+                        PayoutReport* report) const {
+  const End& end = ends_[U(i)];
+  std::string what;
+  if (at_floor) {
+    what = ElementName(end.payout_element) + " reached its minimum unstretched length " +
+           Fmt(floor) + " and no element is left for reel-in: reel-in held";
+  } else if (requested > 0.0) {
+    what = "the line length reached its maximum " + Fmt(end.max_length) + ": payout held";
+  } else {
+    what = "the line length reached its minimum " + Fmt(end.min_length) + ": reel-in held";
+  }
+  PayoutEvent ev;
+  ev.kind = PayoutEventKind::kStop;
+  ev.end = i;
+  ev.time = t1;
+  ev.old_payout_element = ev.new_payout_element = ElementId::FromIndex(end.payout_element);
+  ev.old_payout_node = ev.new_payout_node = NodeId::FromIndex(end.payout_node);
+  ev.message = end.label + (at_floor && !end.live ? ", word 7 (NSHRINK)" : "") +
+               ": STOP at T = " + Fmt(t1) + ": " + what;
+  report->events.push_back(std::move(ev));
 }
 
 bool Payout::Mitosis(int index, double t, model::Model* model, model::State* state,

@@ -235,6 +235,16 @@ class Payout {
                   std::string* why);
   bool ReelIn(int end, double t, model::Model* model, model::State* state, PayoutReport* report,
               std::string* why);
+  /// Advance of one end: its length, its events, its stop.
+  bool AdvanceEnd(int end, double t0, double t1, model::Model* model, model::State* state,
+                  PayoutReport* report, std::string* why);
+  /// The mitoses or live growths due at t1 (or the one kReserveExhausted event).
+  bool GrowthEvents(int end, double t1, model::Model* model, model::State* state,
+                    PayoutReport* report, std::string* why);
+  void ReportExhausted(int end, double t1, double l0, double ref, PayoutReport* report);
+  void ReportStop(int end, double t1, bool at_floor, double floor, double requested,
+                  PayoutReport* report) const;
+  class EndReader;  // Create's reading of the PAYO records
 
   PayoutOptions options_;
   std::vector<End> ends_;
