@@ -698,7 +698,7 @@ TEST(PayoutTest, SeveralEndsAtOnce) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Live growth (issue 5): no reserved elements; the model grows by a node and an element at
+// Live growth: no reserved elements; the model grows by a node and an element at
 // each mitosis; the payout node stays; length stops; reel-in reverses and the retired pair is
 // reused.
 
