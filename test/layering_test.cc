@@ -33,13 +33,15 @@ const fs::path kSourceDir = SEADYN_SOURCE_DIR;
 // deck fails the test until it is taken off.
 const std::vector<std::string> kStillReadingTheDeck = {
     "include/seadyn/solve/dynamics.h",
-    "include/seadyn/solve/payout.h",
     "include/seadyn/solve/force_model.h",
+    "include/seadyn/solve/integrator_context.h",
+    "include/seadyn/solve/payout.h",
     "include/seadyn/solve/static_solver.h",
     "include/seadyn/solve/stepper.h",
     "include/seadyn/solve/tsss.h",
+    "src/solve/force_model_setup.cc",
+    "src/solve/integrator_context.cc",
     "src/solve/payout.cc",
-    "src/solve/force_model.cc",
     "src/solve/stepper.cc",
 };
 

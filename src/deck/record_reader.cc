@@ -142,4 +142,34 @@ std::string RecordReader::Alpha(int word, std::string_view /*name*/) {
   return s;
 }
 
+std::string NotDeclared(const std::string& what, int count, std::string_view noun) {
+  return what + " is not defined (PROB declares " + std::to_string(count) + " " +
+         std::string(noun) + (count == 1 ? "" : "s") + ")";
+}
+
+void SetupErrors::Word(const RawRecord& raw, const std::string& label, int word, const char* name,
+                       const std::string& what) {
+  std::string text = label + ", word " + std::to_string(word);
+  if (name != nullptr && name[0] != '\0') text += std::string(" (") + name + ")";
+  text += ": " + what;
+  if (diags_ != nullptr) diags_->Error(WordPos(raw, word), text);
+  Add(text);
+}
+
+void SetupErrors::Record(const RawRecord& raw, const std::string& label, const std::string& what) {
+  const std::string text = label + ": " + what;
+  if (diags_ != nullptr) diags_->Error(raw.pos, text);
+  Add(text);
+}
+
+void SetupErrors::General(const std::string& text) {
+  if (diags_ != nullptr) diags_->Error(SourcePos{}, text);
+  Add(text);
+}
+
+void SetupErrors::Add(const std::string& text) {
+  if (messages_ != nullptr) messages_->push_back(text);
+  ++count_;
+}
+
 }  // namespace seadyn::deck

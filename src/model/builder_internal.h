@@ -83,12 +83,10 @@ class Builder {
   void NodeErr(int index, const std::string& what);
 
   std::string NodeOutOfRange(int n) const {
-    return "node " + Num(n) + " is not defined (PROB declares " + Plural(nn_, "node", "nodes") +
-           ")";
+    return deck::NotDeclared("node " + Num(n), nn_, "node");
   }
   std::string ElementOutOfRange(int e) const {
-    return "element " + Num(e) + " is not defined (PROB declares " +
-           Plural(ne_, "element", "elements") + ")";
+    return deck::NotDeclared("element " + Num(e), ne_, "element");
   }
 
   // --- phases ---------------------------------------------------------------------------

@@ -77,9 +77,7 @@ bool Builder::ResolveCodes(const deck::NodeRecord& rec, bool report, Codes* out)
   const int master = k[0];
   if (master > nn_) {
     if (report) {
-      Err(rec, "NODE", 6, "NODFIX X",
-          "master node " + Num(master) + " is not defined (PROB declares " +
-              Plural(nn_, "node", "nodes") + ")");
+      Err(rec, "NODE", 6, "NODFIX X", deck::NotDeclared("master node " + Num(master), nn_, "node"));
     }
     return false;
   }

@@ -13,6 +13,8 @@
 
 namespace seadyn::solve {
 
+using deck::SetupErrors;
+
 namespace {
 
 using model::Constraint;
@@ -36,48 +38,14 @@ std::string Num(int n) { return std::to_string(n); }
 
 /// "node N is not defined (PROB declares NN nodes)".
 std::string UndefinedNode(int node, int nn) {
-  return "node " + Num(node) + " is not defined (PROB declares " + Num(nn) + " nodes)";
+  return deck::NotDeclared("node " + Num(node), nn, "node");
 }
 
 }  // namespace
 
-/// Collects the setup errors in the Summary and the Diagnostics.
-class ForceModel::SetupErrors {
- public:
-  SetupErrors(deck::Diagnostics* diags, Summary* summary) : diags_(diags), summary_(summary) {}
-
-  void Word(const deck::RawRecord& raw, const std::string& label, int word, const char* name,
-            const std::string& what) {
-    std::string text = label + ", word " + Num(word);
-    if (name != nullptr && name[0] != '\0') text += std::string(" (") + name + ")";
-    text += ": " + what;
-    if (diags_ != nullptr) diags_->Error(deck::WordPos(raw, word), text);
-    Add(text);
-  }
-  void Record(const deck::RawRecord& raw, const std::string& label, const std::string& what) {
-    const std::string text = label + ": " + what;
-    if (diags_ != nullptr) diags_->Error(raw.pos, text);
-    Add(text);
-  }
-  void General(const std::string& text) {
-    if (diags_ != nullptr) diags_->Error(deck::SourcePos{}, text);
-    Add(text);
-  }
-  bool any() const { return count_ > 0; }
-
- private:
-  void Add(const std::string& text) {
-    if (summary_ != nullptr) summary_->messages.push_back(text);
-    ++count_;
-  }
-  deck::Diagnostics* diags_;
-  Summary* summary_;
-  int count_ = 0;
-};
-
 bool ForceModel::Setup(const StaticContext& context, const model::State& start, Summary* summary) {
   const deck::Sao& sao = *sao_;
-  SetupErrors errors(context.diags, summary);
+  SetupErrors errors(context.diags, summary != nullptr ? &summary->messages : nullptr);
   label_ =
       context.label.empty() ? std::string(deck::Keyword(sao.type)) + " subanalysis" : context.label;
   const bool is_static = sao.type == deck::SaoType::kDead || sao.type == deck::SaoType::kLive;

@@ -197,9 +197,7 @@ bool StepContext::CollectSbuo(deck::Diagnostics* diags, Summary* failure) {
       failure->messages.push_back(rl + ", word " + Num(word) + " (" + name + "): " + what);
     };
     if (rec.node < 1 || rec.node > model->node_count()) {
-      err(2, "NODSUR",
-          "node " + Num(rec.node) + " is not defined (PROB declares " + Num(model->node_count()) +
-              " nodes)");
+      err(2, "NODSUR", deck::NotDeclared("node " + Num(rec.node), model->node_count(), "node"));
       continue;
     }
     int limit = -1;

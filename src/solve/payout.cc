@@ -11,6 +11,8 @@
 
 namespace seadyn::solve {
 
+using deck::SetupErrors;
+
 namespace {
 
 using model::Constraint;
@@ -120,30 +122,6 @@ bool Fail(std::string* why, std::string text) {
 
 std::string ElementName(int e) { return "element " + Num(e + 1); }
 std::string NodeName(int n) { return "node " + Num(n + 1); }
-
-/// Collects the setup errors in the Summary and the Diagnostics (as force_model.cc).
-class SetupErrors {
- public:
-  SetupErrors(deck::Diagnostics* diags, Summary* summary) : diags_(diags), summary_(summary) {}
-  void Word(const deck::RawRecord& raw, const std::string& label, int word, const char* name,
-            const std::string& what) {
-    const std::string text = label + ", word " + Num(word) + " (" + name + "): " + what;
-    if (diags_ != nullptr) diags_->Error(deck::WordPos(raw, word), text);
-    if (summary_ != nullptr) summary_->messages.push_back(text);
-    ++count_;
-  }
-  void General(const std::string& text) {
-    if (diags_ != nullptr) diags_->Error(deck::SourcePos{}, text);
-    if (summary_ != nullptr) summary_->messages.push_back(text);
-    ++count_;
-  }
-  bool any() const { return count_ > 0; }
-
- private:
-  deck::Diagnostics* diags_;
-  Summary* summary_;
-  int count_ = 0;
-};
 
 }  // namespace
 
@@ -494,15 +472,13 @@ bool Payout::EndReader::ReadWords() {
   const deck::PayoRecord& rec = *rec_;
   bool ok = true;
   if (rec.node < 1 || rec.node > nn_) {
-    errors_.Word(
-        rec.raw, label_, 2, "JOP",
-        "node " + Num(rec.node) + " is not defined (PROB declares " + Num(nn_) + " nodes)");
+    errors_.Word(rec.raw, label_, 2, "JOP",
+                 deck::NotDeclared("node " + Num(rec.node), nn_, "node"));
     ok = false;
   }
   if (rec.element < 1 || rec.element > ne_) {
     errors_.Word(rec.raw, label_, 3, "JPELT",
-                 "element " + Num(rec.element) + " is not defined (PROB declares " + Num(ne_) +
-                     " elements)");
+                 deck::NotDeclared("element " + Num(rec.element), ne_, "element"));
     ok = false;
   }
   if (!std::isfinite(rec.rate)) {
@@ -593,8 +569,7 @@ void Payout::EndReader::ReadGrowthReserve(int p) {
                               Num(rec.element_increment) + ", reserved for growth)";
     if (number < 1 || number > ne_) {
       errors_.Word(rec.raw, label_, 6, "NGROW",
-                   "element " + Num(number) + which + " is not defined (PROB declares " + Num(ne_) +
-                       " elements)");
+                   deck::NotDeclared("element " + Num(number) + which, ne_, "element"));
       return;
     }
     const int r = number - 1;
@@ -645,8 +620,7 @@ void Payout::EndReader::ReadReelInChain(int p, int e, End* end) {
                               Num(rec.element_increment) + ", for reel-in)";
     if (number < 1 || number > ne_) {
       errors_.Word(rec.raw, label_, 7, "NSHRINK",
-                   "element " + Num(number) + which + " is not defined (PROB declares " + Num(ne_) +
-                       " elements)");
+                   deck::NotDeclared("element " + Num(number) + which, ne_, "element"));
       break;
     }
     const int f = number - 1;
@@ -696,7 +670,7 @@ std::optional<Payout> Payout::Create(const model::Model& model, const deck::Sao&
   Summary local;
   Summary* summary = failure != nullptr ? failure : &local;
   summary->status = SolveStatus::kFailed;
-  SetupErrors errors(context.diags, summary);
+  SetupErrors errors(context.diags, &summary->messages);
   Payout result;
   result.options_ = options;
   result.sao_label_ =
@@ -739,12 +713,11 @@ bool Payout::AddLiveEnd(const model::Model& model, const model::State& state,
   const int p = spec.node.index();
   const int e = spec.element.index();
   if (p < 0 || p >= nn) {
-    return Fail(why, label + ": node " + Num(spec.node.number) + " is not defined (PROB declares " +
-                         Num(nn) + " nodes)");
+    return Fail(why, label + ": " + deck::NotDeclared("node " + Num(spec.node.number), nn, "node"));
   }
   if (e < 0 || e >= ne) {
-    return Fail(why, label + ": element " + Num(spec.element.number) +
-                         " is not defined (PROB declares " + Num(ne) + " elements)");
+    return Fail(why, label + ": " +
+                         deck::NotDeclared("element " + Num(spec.element.number), ne, "element"));
   }
   const int inner = OtherEnd(model, e, p);
   if (inner < 0 || inner == p) {
@@ -1045,8 +1018,8 @@ bool Payout::Mitosis(int index, double t, model::Model* model, model::State* sta
   const int r = e + end.increment;
   const int ne = model->element_count();
   if (r < 0 || r >= ne) {
-    return Fail(why, end.label + ", word 6 (NGROW): element " + Num(r + 1) +
-                         " for growth is not defined (PROB declares " + Num(ne) + " elements)");
+    return Fail(why, end.label + ", word 6 (NGROW): " +
+                         deck::NotDeclared("element " + Num(r + 1) + " for growth", ne, "element"));
   }
   const int q = OtherEnd(*model, r, p);
   if (q < 0 || q == p) {

@@ -216,8 +216,7 @@ void Stepper::Impl::ApplyImpacts(deck::Diagnostics* diags, std::vector<Impact>* 
     const deck::ImpaRecord& rec = sao->impa[i];
     const std::string rl = label + ", IMPA record " + Num(static_cast<int>(i) + 1);
     if (rec.node < 1 || rec.node > nn) {
-      const std::string what =
-          "node " + Num(rec.node) + " is not defined (PROB declares " + Num(nn) + " nodes)";
+      const std::string what = deck::NotDeclared("node " + Num(rec.node), nn, "node");
       ReportWord(diags, rec.raw, rl, 2, "IMPNOB", what);
       failure->messages.push_back(rl + ", word 2 (IMPNOB): " + what);
       continue;
@@ -262,8 +261,7 @@ void Stepper::Impl::ApplyInit(deck::Diagnostics* diags, model::State* start,
       if (nd < 1 || nd > nn) {
         const int word = nd == rec.first ? 5 : 6;
         const char* name = word == 5 ? "NBEG" : "NEND";
-        const std::string what =
-            "node " + Num(nd) + " is not defined (PROB declares " + Num(nn) + " nodes)";
+        const std::string what = deck::NotDeclared("node " + Num(nd), nn, "node");
         ReportWord(diags, rec.raw, rl, word, name, what);
         failure->messages.push_back(rl + ", word " + Num(word) + " (" + name + "): " + what);
         bad = true;

@@ -169,10 +169,11 @@ TEST_F(CliTest, NotSupportedYetExitsOne) {
                                                "FREQ\nSPEC,1,1,.1,.1,2\nEND\n"));
   const Outcome o = Seadyn("run freq.sdn --out out");
   EXPECT_EQ(o.status, 1);
-  EXPECT_NE(o.err.find("(line 16): failed, 0 iterations, "
-                       "residual 0\n    FREQ subanalysis (line 16): not supported yet (a later "
-                       "issue): this version runs DEAD, LIVE, TSSS, DYN, MODE and CHEK\n"),
-            std::string::npos)
+  EXPECT_NE(
+      o.err.find("(line 16): failed, 0 iterations, "
+                 "residual 0\n    FREQ subanalysis (line 16): not supported yet: this version runs "
+                 "DEAD, LIVE, TSSS, DYN, MODE and CHEK\n"),
+      std::string::npos)
       << o.err;
   const Json j = Results("out");
   EXPECT_EQ(j["problems"][0]["analyses"][0]["status"], "converged");

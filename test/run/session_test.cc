@@ -252,11 +252,12 @@ TEST(SessionTest, SurfaceLoadsHeadingSweepsAndStrummingAreNotSupportedYet) {
   ASSERT_EQ(p2.analyses.size(), 3U);
   EXPECT_EQ(p2.analyses[0].status, solve::SolveStatus::kConverged);
   EXPECT_EQ(p2.analyses[1].status, solve::SolveStatus::kConverged);
-  EXPECT_EQ(p2.analyses[2].messages,
-            std::vector<std::string>{
-                "STRU record 1 (line 26): strumming (drag amplification) is not supported yet (a "
-                "later issue): this LIVE has CEPS (SOLU word 10) = 0.0001 (the default); give "
-                "CEPS = 0 to run it without"});
+  EXPECT_EQ(
+      p2.analyses[2].messages,
+      std::vector<std::string>{
+          "STRU record 1 (line 26): strumming (drag amplification) is not supported yet: this "
+          "LIVE has CEPS (SOLU word 10) = 0.0001 (the default); give CEPS = 0 to run it "
+          "without"});
   EXPECT_EQ(stub.calls.size(), 2U);
 }
 

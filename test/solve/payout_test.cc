@@ -841,7 +841,7 @@ TEST(PayoutTest, LiveEndChecks) {
   std::string why;
   int index = -1;
   EXPECT_FALSE(p->AddLiveEnd(c->model(), c->state(), spec, &index, &why));
-  EXPECT_EQ(why, "live payout end 1: element 3 is not defined (PROB declares 1 elements)");
+  EXPECT_EQ(why, "live payout end 1: element 3 is not defined (PROB declares 1 element)");
   spec.element = ElementId{1};
   spec.element_length = 0.0;
   EXPECT_FALSE(p->AddLiveEnd(c->model(), c->state(), spec, &index, &why));

@@ -10,6 +10,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/tokenizer.h"
@@ -82,5 +83,34 @@ SourcePos WordPos(const RawRecord& record, int word);
 /// the model builder: "ELEM record 12, word 3 (IT2): node 105 is not defined").
 void WordError(Diagnostics* diags, const RawRecord& record, std::string_view label, int word,
                std::string_view name, const std::string& what);
+
+/// "<what> is not defined (PROB declares <count> <noun>s)", the noun singular for a count of 1:
+/// NotDeclared("node 12", 10, "node") is "node 12 is not defined (PROB declares 10 nodes)".
+std::string NotDeclared(const std::string& what, int count, std::string_view noun);
+
+/// The errors found when a subanalysis is set up against its model (a LOAD node that does not
+/// exist, a TFUN that is not defined, ...): each goes to the Diagnostics (may be null) at the
+/// record's word and to `messages` (may be null; a failed Summary's).
+class SetupErrors {
+ public:
+  SetupErrors(Diagnostics* diags, std::vector<std::string>* messages)
+      : diags_(diags), messages_(messages) {}
+
+  /// "<label>, word N (NAME): what" at the word (no " (NAME)" when `name` is null or empty).
+  void Word(const RawRecord& raw, const std::string& label, int word, const char* name,
+            const std::string& what);
+  /// "<label>: what" at the record.
+  void Record(const RawRecord& raw, const std::string& label, const std::string& what);
+  /// `text`, not tied to a record.
+  void General(const std::string& text);
+  bool any() const { return count_ > 0; }
+
+ private:
+  void Add(const std::string& text);
+
+  Diagnostics* diags_;
+  std::vector<std::string>* messages_;
+  int count_ = 0;
+};
 
 }  // namespace seadyn::deck

@@ -39,6 +39,10 @@ class UserModels;
 class UserModelEvaluator;
 }  // namespace seadyn::physics
 
+namespace seadyn::deck {
+class SetupErrors;
+}  // namespace seadyn::deck
+
 namespace seadyn::solve {
 
 /// Column-major sparse matrix with int indices (the type every static solver uses).
@@ -332,7 +336,6 @@ class ForceModel {
   const std::vector<double>& last_tensions() const { return assembly_.element_tension; }
 
  private:
-  class SetupErrors;     // force_model_setup.cc
   struct ElementResult;  // force_model_assembly.cc
 
   struct PointLoad {
@@ -455,19 +458,19 @@ class ForceModel {
 
   // Setup from the SAO (force_model_setup.cc; Setup calls the steps in this order).
   bool Setup(const StaticContext& context, const model::State& start, Summary* failure);
-  bool CheckSubanalysis(bool is_static, const model::State& start, SetupErrors* errors);
-  void CheckNotSupported(SetupErrors* errors);
-  void SetupFixity(SetupErrors* errors);
-  void SetupMoves(bool is_static, const model::State& start, SetupErrors* errors,
+  bool CheckSubanalysis(bool is_static, const model::State& start, deck::SetupErrors* errors);
+  void CheckNotSupported(deck::SetupErrors* errors);
+  void SetupFixity(deck::SetupErrors* errors);
+  void SetupMoves(bool is_static, const model::State& start, deck::SetupErrors* errors,
                   bool* needs_user_tfun);
-  void SetupPointLoads(SetupErrors* errors);
-  void SetupLoadVariation(SetupErrors* errors, bool* needs_user_tfun);
-  void SetupFlow(SetupErrors* errors, bool* needs_user_tfun);
-  void SetupDragModels(bool needs_user_tfun, SetupErrors* errors);
-  bool SetupFlowOnce(SetupErrors* errors);
-  bool CheckSeabedAreas(SetupErrors* errors);
+  void SetupPointLoads(deck::SetupErrors* errors);
+  void SetupLoadVariation(deck::SetupErrors* errors, bool* needs_user_tfun);
+  void SetupFlow(deck::SetupErrors* errors, bool* needs_user_tfun);
+  void SetupDragModels(bool needs_user_tfun, deck::SetupErrors* errors);
+  bool SetupFlowOnce(deck::SetupErrors* errors);
+  bool CheckSeabedAreas(deck::SetupErrors* errors);
   int CheckTfun(int number, const deck::RawRecord& raw, const std::string& label, int word,
-                const char* name, SetupErrors* errors, bool* needs_user) const;
+                const char* name, deck::SetupErrors* errors, bool* needs_user) const;
 
   // Loads, constraints and payout changes (force_model.cc).
   void SetupGravity(const model::State& start);
