@@ -94,6 +94,7 @@ set(SEADYN_CORE_SOURCES
   src/solve/dynamics.cc
   src/solve/mass.cc
   src/solve/payout.cc
+  src/solve/payout_reader.cc
   src/analysis/inventory.cc
   src/analysis/check.cc
   src/analysis/mode.cc

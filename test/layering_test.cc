@@ -42,6 +42,8 @@ const std::vector<std::string> kStillReadingTheDeck = {
     "src/solve/force_model_setup.cc",
     "src/solve/integrator_context.cc",
     "src/solve/payout.cc",
+    "src/solve/payout_internal.h",
+    "src/solve/payout_reader.cc",
     "src/solve/stepper.cc",
 };
 

@@ -6,7 +6,6 @@
 #include "seadyn/common/format.h"
 
 namespace seadyn::rosnode {
-namespace {}  // namespace
 
 bool Units::IsValid(std::string* why) const {
   if (!(std::isfinite(length) && length > 0.0)) {
