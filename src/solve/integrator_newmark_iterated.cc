@@ -43,8 +43,10 @@ TrialOutcome NewmarkIteratedIntegrator::Try(const TrialStep& step, StepContext* 
     norms->kount = it;
     DynamicResidual(context);
     if (it > 1) {
-      const double rn =
-          ResidualNorm(dofs, c.rhs, o.rerr, c.problem->LastMaxTension(), c.problem->load_scale());
+      const double rn = ResidualNorm(dofs, c.rhs,
+                                     o.rerr > 0.0 ? ResidualNormForm::kRelativeToMaxTension
+                                                  : ResidualNormForm::kRmsAllComponents,
+                                     c.problem->LastMaxTension(), c.problem->load_scale());
       if (norms->last <= std::abs(o.derr) && rn <= std::abs(o.rerr)) {
         report->residual = norms->last;
         return TrialOutcome::kConverged;

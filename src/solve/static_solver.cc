@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "seadyn/common/format.h"
 #include "seadyn/solve/sparse_solver.h"
 
 namespace seadyn::solve {
@@ -123,13 +124,20 @@ StaticOptions StaticOptions::FromSao(const deck::Sao& sao) {
       o.dmu = *s.dmu;
       o.dmu_given = true;
     }
-    o.rerr = s.rerr;
-    o.derr = s.derr;
+    o.residual_tolerance = std::abs(s.rerr);
+    o.residual_norm = s.rerr > 0.0 ? ResidualNormForm::kRelativeToMaxTension
+                                   : ResidualNormForm::kRmsAllComponents;
+    o.displacement_tolerance = std::abs(s.derr);
+    o.displacement_norm =
+        s.derr > 0.0 ? DisplacementNormForm::kRms : DisplacementNormForm::kRelativeToIncrement;
     o.dalpha = s.DAlpha(o.method);
     o.dbeta = s.DBeta(o.method);
     o.search_factor = s.search_factor;
     o.parmt = s.parmt;
-    o.jmpdt = s.jmpdt;
+    o.step_growth = s.jmpdt < 0    ? StepGrowth::kForced
+                    : s.jmpdt == 0 ? StepGrowth::kNone
+                                   : StepGrowth::kAfterGoodSteps;
+    o.good_steps_before_growth = std::max(s.jmpdt, 0);
     o.lmiter = s.lmiter;
     o.konvrt = s.konvrt;
     o.kt_update_steps = s.kt_update_steps;
@@ -148,11 +156,28 @@ StaticOptions StaticOptions::FromSao(const deck::Sao& sao) {
   return o;
 }
 
-double ResidualNorm(const DofMap& dofs, const Eigen::VectorXd& r, double rerr, double t_max,
-                    double load_scale) {
+bool StaticOptions::IsValid(std::string* why) const {
+  const auto fail = [why](std::string text) {
+    if (why != nullptr) *why = std::move(text);
+    return false;
+  };
+  if (!(std::isfinite(residual_tolerance) && residual_tolerance >= 0.0)) {
+    return fail("RERR must be a finite number, got " + common::FormatG(residual_tolerance));
+  }
+  if (!(std::isfinite(displacement_tolerance) && displacement_tolerance >= 0.0)) {
+    return fail("DERR must be a finite number, got " + common::FormatG(displacement_tolerance));
+  }
+  if (lmiter < 1) return fail("LMITER must be at least 1, got " + std::to_string(lmiter));
+  if (konvrt < 0) return fail("KONVRT must be 0 or more, got " + std::to_string(konvrt));
+  if (steps < 1) return fail("JSTEPR must be at least 1, got " + std::to_string(steps));
+  return true;
+}
+
+double ResidualNorm(const DofMap& dofs, const Eigen::VectorXd& r, ResidualNormForm form,
+                    double t_max, double load_scale) {
   double sum = 0.0;
   for (int c : dofs.free_components()) sum += r[c] * r[c];
-  if (rerr > 0.0) {
+  if (form == ResidualNormForm::kRelativeToMaxTension) {
     const int n = dofs.free_count();
     if (n == 0) return 0.0;
     const double t = t_max > 0.0 ? t_max : (load_scale > 0.0 ? load_scale : 1.0);
@@ -163,10 +188,10 @@ double ResidualNorm(const DofMap& dofs, const Eigen::VectorXd& r, double rerr, d
 }
 
 double DisplacementNorm(const DofMap& dofs, const Eigen::VectorXd& correction,
-                        const Eigen::VectorXd& increment, double derr) {
+                        const Eigen::VectorXd& increment, DisplacementNormForm form) {
   double sc = 0.0;
   for (int c : dofs.free_components()) sc += correction[c] * correction[c];
-  if (derr > 0.0) {
+  if (form == DisplacementNormForm::kRms) {
     const int n = dofs.free_count();
     return n == 0 ? 0.0 : std::sqrt(sc / n);
   }
@@ -268,7 +293,7 @@ class StaticRun {
   }
 
   double Rnorm(const Eigen::VectorXd& r) {
-    return ResidualNorm(p_.dofs(), r, o_.rerr, p_.LastMaxTension(), p_.load_scale());
+    return ResidualNorm(p_.dofs(), r, o_.residual_norm, p_.LastMaxTension(), p_.load_scale());
   }
 
   /// Forms and factorises the tangent at (λ, x). MNR: with the damping ladder. Returns false
@@ -430,7 +455,7 @@ class StaticRun {
       dofs = &p_.dofs();
       for (int c = 0; c < x_.size(); ++c) increment_[c] = x_[c] - x_old_[c];
       rnorm = Rnorm(r_);
-      dnorm = DisplacementNorm(*dofs, delta_, increment_, o_.derr);
+      dnorm = DisplacementNorm(*dofs, delta_, increment_, o_.displacement_norm);
       residual_ = rnorm;
       if (!std::isfinite(rnorm) || !std::isfinite(dnorm) || !Finite(x_)) {
         NormMessage(prev_rnorm, prev_dnorm, rnorm, dnorm, kount);
@@ -442,7 +467,7 @@ class StaticRun {
         need_tangent = true;
         if (++active_passes > max_passes) limit_change = false;  // accept: chattering limit
       }
-      if (!limit_change && rnorm <= std::abs(o_.rerr) && dnorm <= std::abs(o_.derr)) {
+      if (!limit_change && rnorm <= o_.residual_tolerance && dnorm <= o_.displacement_tolerance) {
         const LimitChange rel = p_.ReleaseLimits(r_);
         if (!rel.any() || ++active_passes > max_passes) {
           last_r_ = rnorm;
@@ -461,11 +486,11 @@ class StaticRun {
       if (rnorm > prev_rnorm) {
         need_tangent = true;  // a new K_T after an increase
         decay = 1.0;
-        if (rnorm > std::abs(o_.rerr) && !capped) ++increases;
+        if (rnorm > o_.residual_tolerance && !capped) ++increases;
       } else {
         increases = 0;
       }
-      if (rnorm > kDivergenceGrowth * std::max(rnorm_start, std::abs(o_.rerr)) ||
+      if (rnorm > kDivergenceGrowth * std::max(rnorm_start, o_.residual_tolerance) ||
           increases >= kRepeatedIncreases || kount >= o_.lmiter) {
         NormMessage(prev_rnorm, prev_dnorm, rnorm, dnorm, kount);
         last_r_ = rnorm;
@@ -582,7 +607,8 @@ class StaticRun {
         if (lambda < 1.0 && output_.Due(lambda)) AppendFrame(p_, lambda, x_, r_, &result_.frames);
         if (lambda < 1.0 && schedule_.size() < schedule_.nominal() * (1.0 - 1e-12)) {
           ++good;
-          if (o_.jmpdt > 0 && good >= o_.jmpdt) {
+          if (o_.step_growth == StepGrowth::kAfterGoodSteps &&
+              good >= o_.good_steps_before_growth) {
             schedule_.set_size(std::min(2.0 * schedule_.size(), schedule_.nominal()));
             good = 0;
             Message("NEW STEP SIZE = " + Real(schedule_.size()));
@@ -751,7 +777,17 @@ class StaticRun {
 StaticResult SolveStatic(const model::Model& model, const deck::Sao& sao,
                          const StaticContext& context, model::State state) {
   Summary failure;
-  std::optional<ForceModel> problem = ForceModel::Create(model, sao, context, state, &failure);
+  const StaticOptions options = StaticOptions::FromSao(sao);
+  std::string why;
+  if (!options.IsValid(&why)) {
+    failure.messages.push_back((context.label.empty()
+                                    ? std::string(deck::Keyword(sao.type)) + " subanalysis"
+                                    : context.label) +
+                               ", SOLU record: " + why);
+  }
+  std::optional<ForceModel> problem = failure.messages.empty()
+                                          ? ForceModel::Create(model, sao, context, state, &failure)
+                                          : std::nullopt;
   if (!problem) {
     StaticResult r;
     r.summary = std::move(failure);
@@ -763,7 +799,6 @@ StaticResult SolveStatic(const model::Model& model, const deck::Sao& sao,
     r.frames.push_back(std::move(f));
     return r;
   }
-  const StaticOptions options = StaticOptions::FromSao(sao);
   if (options.method == SolutionMethod::kVrr || options.method == SolutionMethod::kVrs) {
     return SolveViscousRelaxation(*problem, options);
   }

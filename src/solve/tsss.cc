@@ -278,7 +278,7 @@ class TsssRun {
   }
 
   double Rnorm() const {
-    return ResidualNorm(problem_->dofs(), r_, options_.rerr, problem_->LastMaxTension(),
+    return ResidualNorm(problem_->dofs(), r_, options_.residual_norm, problem_->LastMaxTension(),
                         problem_->load_scale());
   }
 
@@ -333,7 +333,7 @@ class TsssRun {
         }
         increment = x_ - x_old_;
         rnorm = Rnorm();
-        dnorm = DisplacementNorm(problem_->dofs(), delta_, increment, options_.derr);
+        dnorm = DisplacementNorm(problem_->dofs(), delta_, increment, options_.displacement_norm);
         return true;
       };
       if (!evaluate_norms()) return false;
@@ -350,19 +350,19 @@ class TsssRun {
         return false;
       }
       if (limit_change && ++passes <= max_passes) continue;
-      if (rnorm <= std::abs(options_.rerr) && dnorm <= std::abs(options_.derr)) {
+      if (rnorm <= options_.residual_tolerance && dnorm <= options_.displacement_tolerance) {
         if (!problem_->ReleaseLimits(r_).any() || ++passes > max_passes) {
           moves_ = std::move(trial_moves);
           return true;
         }
         continue;
       }
-      if (rnorm > prev_rnorm && rnorm > std::abs(options_.rerr)) {
+      if (rnorm > prev_rnorm && rnorm > options_.residual_tolerance) {
         ++increases;
       } else {
         increases = 0;
       }
-      if (rnorm > kDivergenceGrowth * std::max(rnorm_start, std::abs(options_.rerr)) ||
+      if (rnorm > kDivergenceGrowth * std::max(rnorm_start, options_.residual_tolerance) ||
           increases >= kRepeatedIncreases || kount >= options_.lmiter) {
         NormMessage(prev_rnorm, prev_dnorm, rnorm, dnorm, kount);
         return false;
@@ -687,8 +687,9 @@ class TsssRun {
             last_save_ = t_;
           }
         }
-        if (dt_ < dt_nominal_ * (1.0 - 1e-12) && ++good >= std::max(options_.jmpdt, 1) &&
-            options_.jmpdt > 0) {
+        if (dt_ < dt_nominal_ * (1.0 - 1e-12) &&
+            ++good >= std::max(options_.good_steps_before_growth, 1) &&
+            options_.step_growth == StepGrowth::kAfterGoodSteps) {
           dt_ = std::min(2.0 * dt_, dt_nominal_);
           good = 0;
           Message("NEW STEP SIZE = " + Real(dt_));

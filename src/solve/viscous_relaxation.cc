@@ -260,8 +260,8 @@ ViscousRelaxation::ViscousRelaxation(ForceModel& problem, const StaticOptions& o
       alpha_(options.dalpha == 0.0 ? 1.0 : options.dalpha),
       h_(options.dbeta == 0.0 ? 1.0 : options.dbeta),
       mu_(options.dmu_given && options.dmu != 0.0 ? options.dmu : kVrDefaultDamping),
-      rerr_(std::abs(options.rerr)),
-      derr_(std::abs(options.derr)),
+      rerr_(options.residual_tolerance),
+      derr_(options.displacement_tolerance),
       konvrt_(std::max(options.konvrt, 0)),
       model_(problem.model()),
       start_(problem.start_state()),
@@ -297,8 +297,8 @@ StaticResult ViscousRelaxation::Failure() {
     x_ = x_best_;
     r_ = r_best_;
   }
-  summary_.residual =
-      ResidualNorm(problem_.dofs(), r_, options_.rerr, problem_.MaxTension(x_), load_scale_);
+  summary_.residual = ResidualNorm(problem_.dofs(), r_, options_.residual_norm,
+                                   problem_.MaxTension(x_), load_scale_);
   if (!std::isfinite(summary_.residual)) summary_.residual = 0.0;
   return Finish(lambda_);
 }
@@ -486,7 +486,7 @@ std::optional<VrEvent> ViscousRelaxation::EvaluateTrial(double target, int step,
     return VrEvent::kNotFinite;
   }
   it->residual_norm =
-      ResidualNorm(dofs, r_trial_, options_.rerr, problem_.LastMaxTension(), load_scale_);
+      ResidualNorm(dofs, r_trial_, options_.residual_norm, problem_.LastMaxTension(), load_scale_);
   it->velocity_norm = Rms(dofs, v_trial_);
   it->displacement_norm = Rms(dofs, dx_);
   if (!std::isfinite(it->residual_norm) || !std::isfinite(it->velocity_norm) ||

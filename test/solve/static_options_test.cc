@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -47,10 +48,12 @@ TEST(StaticOptionsNorms, ResidualNormPositiveRerrIsTheRmsOfTheFreeResidualOverTm
   Eigen::VectorXd r(4);
   r << 3.0, -4.0, 100.0, 12.0;  // the fixed component's reaction is left out
   const double rms = std::sqrt((9.0 + 16.0 + 144.0) / 3.0);
-  EXPECT_DOUBLE_EQ(ResidualNorm(dofs, r, 1e-3, 50.0, 7.0), rms / 50.0);
+  EXPECT_DOUBLE_EQ(ResidualNorm(dofs, r, ResidualNormForm::kRelativeToMaxTension, 50.0, 7.0),
+                   rms / 50.0);
   // Without a tension (every element slack) the largest load scales it instead.
-  EXPECT_DOUBLE_EQ(ResidualNorm(dofs, r, 1e-3, 0.0, 7.0), rms / 7.0);
-  EXPECT_DOUBLE_EQ(ResidualNorm(dofs, r, 1e-3, 0.0, 0.0), rms);
+  EXPECT_DOUBLE_EQ(ResidualNorm(dofs, r, ResidualNormForm::kRelativeToMaxTension, 0.0, 7.0),
+                   rms / 7.0);
+  EXPECT_DOUBLE_EQ(ResidualNorm(dofs, r, ResidualNormForm::kRelativeToMaxTension, 0.0, 0.0), rms);
 }
 
 TEST(StaticOptionsNorms, ResidualNormNegativeRerrDividesByEveryComponent) {
@@ -59,7 +62,8 @@ TEST(StaticOptionsNorms, ResidualNormNegativeRerrDividesByEveryComponent) {
   const DofMap dofs = ThreeOfFour();
   Eigen::VectorXd r(4);
   r << 3.0, -4.0, 100.0, 12.0;
-  EXPECT_DOUBLE_EQ(ResidualNorm(dofs, r, -1e-3, 50.0, 7.0), std::sqrt((9.0 + 16.0 + 144.0) / 4.0));
+  EXPECT_DOUBLE_EQ(ResidualNorm(dofs, r, ResidualNormForm::kRmsAllComponents, 50.0, 7.0),
+                   std::sqrt((9.0 + 16.0 + 144.0) / 4.0));
 }
 
 TEST(StaticOptionsNorms, DisplacementNormForms) {
@@ -70,16 +74,18 @@ TEST(StaticOptionsNorms, DisplacementNormForms) {
   // DERR > 0: the root-mean-square correction Δ(Δq) of the free components (length units).
   // (The OCR's formula divides Σ Δ(Δq)²/N by the same quantity; its denominator is garbled.
   // The absolute RMS correction is the form that the negative, relative form is "opposite" to.)
-  EXPECT_DOUBLE_EQ(DisplacementNorm(dofs, correction, increment, 1e-3),
+  EXPECT_DOUBLE_EQ(DisplacementNorm(dofs, correction, increment, DisplacementNormForm::kRms),
                    std::sqrt((0.01 + 0.04 + 0.04) / 3.0));
   // DERR < 0: relative to the step's accumulated increment Δq.
-  EXPECT_DOUBLE_EQ(DisplacementNorm(dofs, correction, increment, -1e-3),
-                   std::sqrt((0.01 + 0.04 + 0.04) / (1.0 + 4.0 + 4.0)));
+  EXPECT_DOUBLE_EQ(
+      DisplacementNorm(dofs, correction, increment, DisplacementNormForm::kRelativeToIncrement),
+      std::sqrt((0.01 + 0.04 + 0.04) / (1.0 + 4.0 + 4.0)));
   // A zero correction converges whatever the increment; a correction with no increment is
   // infinitely large relative to it.
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(4);
-  EXPECT_EQ(DisplacementNorm(dofs, zero, zero, -1e-3), 0.0);
-  EXPECT_TRUE(std::isinf(DisplacementNorm(dofs, correction, zero, -1e-3)));
+  EXPECT_EQ(DisplacementNorm(dofs, zero, zero, DisplacementNormForm::kRelativeToIncrement), 0.0);
+  EXPECT_TRUE(std::isinf(
+      DisplacementNorm(dofs, correction, zero, DisplacementNormForm::kRelativeToIncrement)));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -245,6 +251,51 @@ TEST(StaticOptionsLoads, LvarMinusOneRemovesALoadSetAndJdliRampsGravity) {
   EXPECT_EQ(set1[1], 0.25);
   EXPECT_EQ(set3[1], 0.75);
   EXPECT_EQ(set1[2], 1.0);
+}
+
+}  // namespace
+}  // namespace seadyn::solve
+
+namespace seadyn::solve {
+namespace {
+
+TEST(StaticOptionsDecoding, SignsOfRerrDerrAndJmpdtBecomeNamedForms) {
+  deck::Sao sao;
+  sao.type = deck::SaoType::kLive;
+  deck::SoluRecord solu;
+  solu.rerr = -0.01;
+  solu.derr = -0.02;
+  solu.jmpdt = -1;
+  sao.solu = solu;
+  StaticOptions o = StaticOptions::FromSao(sao);
+  EXPECT_EQ(o.residual_tolerance, 0.01);
+  EXPECT_EQ(o.residual_norm, ResidualNormForm::kRmsAllComponents);
+  EXPECT_EQ(o.displacement_tolerance, 0.02);
+  EXPECT_EQ(o.displacement_norm, DisplacementNormForm::kRelativeToIncrement);
+  EXPECT_EQ(o.step_growth, StepGrowth::kForced);
+  sao.solu->rerr = 0.001;
+  sao.solu->derr = 0.003;
+  sao.solu->jmpdt = 4;
+  o = StaticOptions::FromSao(sao);
+  EXPECT_EQ(o.residual_norm, ResidualNormForm::kRelativeToMaxTension);
+  EXPECT_EQ(o.displacement_norm, DisplacementNormForm::kRms);
+  EXPECT_EQ(o.step_growth, StepGrowth::kAfterGoodSteps);
+  EXPECT_EQ(o.good_steps_before_growth, 4);
+  sao.solu->jmpdt = 0;
+  EXPECT_EQ(StaticOptions::FromSao(sao).step_growth, StepGrowth::kNone);
+}
+
+TEST(StaticOptionsDecoding, IsValidNamesTheWord) {
+  StaticOptions o;
+  std::string why;
+  EXPECT_TRUE(o.IsValid(&why));
+  o.lmiter = -3;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "LMITER must be at least 1, got -3");
+  o.lmiter = 200;
+  o.residual_tolerance = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "RERR must be a finite number, got nan");
 }
 
 }  // namespace

@@ -38,17 +38,37 @@ struct StaticResult {
 };
 
 /// The solution words of SOLU, STEP and OUTP for a static method, with their defaults.
+/// The form of RNORM (SOLU note 2), chosen by the sign of RERR.
+enum class ResidualNormForm {
+  kRelativeToMaxTension,  ///< RERR > 0: RMS of the free components' residuals over T_max
+  kRmsAllComponents,      ///< RERR <= 0: RMS over all 3·NN components (F)
+};
+/// The form of DNORM (SOLU note 2), chosen by the sign of DERR.
+enum class DisplacementNormForm {
+  kRms,                  ///< DERR > 0: RMS of the correction over the free components (L)
+  kRelativeToIncrement,  ///< DERR <= 0: |correction| / |increment of the step|
+};
+/// The load step control of JMPDT (SOLU word 12).
+enum class StepGrowth {
+  kForced,          ///< JMPDT < 0, the manual's forced step: in DEAD, LIVE and TSSS as kNone
+  kNone,            ///< JMPDT = 0: a reduced step is not grown again
+  kAfterGoodSteps,  ///< JMPDT = n > 0: a reduced step doubles after n good steps
+};
+
 struct StaticOptions {
   deck::SolutionMethod method = deck::SolutionMethod::kMnr;
   double dmu = 0.0;  ///< DMU (none when not given; VR methods pick their own default)
   bool dmu_given = false;
-  double rerr = 0.001;
-  double derr = 0.001;
+  double residual_tolerance = 0.001;  ///< |RERR| (SOLU word 4)
+  ResidualNormForm residual_norm = ResidualNormForm::kRelativeToMaxTension;  ///< sign of RERR
+  double displacement_tolerance = 0.001;                                ///< |DERR| (SOLU word 5)
+  DisplacementNormForm displacement_norm = DisplacementNormForm::kRms;  ///< sign of DERR
   double dalpha = 0.0;  ///< DALPHA with its default for the method (1.0 for VR)
   double dbeta = 0.0;   ///< DBETA with its default for the method (1.0 for VR)
   double search_factor = 0.0;
   double parmt = 0.5;
-  int jmpdt = 2;
+  StepGrowth step_growth = StepGrowth::kAfterGoodSteps;  ///< JMPDT's sign
+  int good_steps_before_growth = 2;                      ///< JMPDT when > 0
   int lmiter = 200;
   int konvrt = 3;
   int kt_update_steps = 5;
@@ -64,17 +84,20 @@ struct StaticOptions {
   int nup = 0;
 
   static StaticOptions FromSao(const deck::Sao& sao);
+  /// Checks the ranges (tolerances finite and >= 0, LMITER >= 1, KONVRT >= 0, JSTEPR >= 1).
+  /// False with `*why`, e.g. "LMITER must be at least 1, got -3".
+  bool IsValid(std::string* why) const;
 };
 
 /// RNORM of SOLU note 2 for the residual `r` (full vector) with the sign of `rerr` choosing
 /// the form; `t_max` the largest element tension (see the file comment for its fallback,
 /// `load_scale` the largest |load| used when t_max ≤ 0).
-double ResidualNorm(const DofMap& dofs, const Eigen::VectorXd& r, double rerr, double t_max,
-                    double load_scale);
+double ResidualNorm(const DofMap& dofs, const Eigen::VectorXd& r, ResidualNormForm form,
+                    double t_max, double load_scale);
 /// DNORM of SOLU note 2: `correction` Δ(Δq) and `increment` Δq (full vectors), the sign of
 /// `derr` choosing the form.
 double DisplacementNorm(const DofMap& dofs, const Eigen::VectorXd& correction,
-                        const Eigen::VectorXd& increment, double derr);
+                        const Eigen::VectorXd& increment, DisplacementNormForm form);
 
 /// The output record schedule of OUTP note 1 for a static analysis.
 class OutputSchedule {
