@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "seadyn/analysis/analysis.h"
@@ -37,5 +38,21 @@ AnalysisSummary SummaryOf(const deck::Sao& sao, solve::Summary&& s, bool with_me
 
 /// The solver's frames as output records (state.time = the frame's load factor, or T).
 std::vector<Frame> TakeFrames(std::vector<solve::Frame>* frames);
+
+/// The output of a time-domain run (DYN's DynamicResult, TSSS's TsssResult): its summary, frames
+/// and end state, and the detail both have (steps, restart points, a model grown by payout).
+template <typename Result>
+AnalysisOutput TimeDomainOutput(const deck::Sao& sao, Result* r, TimeDomainDetail* detail) {
+  AnalysisOutput out;
+  out.summary = SummaryOf(sao, std::move(r->summary), true);
+  out.frames = TakeFrames(&r->frames);
+  detail->steps = r->steps;
+  detail->restart_points = std::move(r->restart_points);
+  if (r->grown_model) {
+    detail->grown_model = std::make_shared<const model::Model>(std::move(*r->grown_model));
+  }
+  out.state = std::move(r->state);
+  return out;
+}
 
 }  // namespace seadyn::analysis::internal

@@ -50,20 +50,12 @@ class DynAnalysis : public Analysis {
     }
     solve::DynamicResult r = solve::SolveDynamic(in.model, sao, options, context, std::move(from));
     if (progress != nullptr) progress->End(r.state.time);
-    AnalysisOutput out;
-    out.summary = SummaryOf(sao, std::move(r.summary), true);
-    out.frames = TakeFrames(&r.frames);
     TimeDomainDetail detail;
     detail.integrator = std::string(solve::ToString(r.method));
-    detail.steps = r.steps;
     detail.min_dt = r.min_dt;
     detail.max_dt = r.max_dt;
-    detail.restart_points = std::move(r.restart_points);
-    if (r.grown_model) {
-      detail.grown_model = std::make_shared<const model::Model>(std::move(*r.grown_model));
-    }
+    AnalysisOutput out = TimeDomainOutput(sao, &r, &detail);
     out.detail = std::move(detail);
-    out.state = std::move(r.state);
     return out;
   }
 };

@@ -38,17 +38,9 @@ class TsssAnalysis : public Analysis {
     }
     solve::TsssResult r = solve::SolveTsss(in.model, sao, context, in.start);
     if (progress != nullptr) progress->End(r.state.time);
-    AnalysisOutput out;
-    out.summary = SummaryOf(sao, std::move(r.summary), true);
-    out.frames = TakeFrames(&r.frames);
     TimeDomainDetail detail;
-    detail.steps = r.steps;
-    detail.restart_points = std::move(r.restart_points);
-    if (r.grown_model) {
-      detail.grown_model = std::make_shared<const model::Model>(std::move(*r.grown_model));
-    }
+    AnalysisOutput out = TimeDomainOutput(sao, &r, &detail);
     out.detail = std::move(detail);
-    out.state = std::move(r.state);
     return out;
   }
 };
