@@ -75,6 +75,9 @@ set(SEADYN_CORE_SOURCES
   src/model/builder_nodes.cc
   src/model/builder_bodies.cc
   src/model/builder_elements.cc
+  src/model/subanalysis.cc
+  src/model/subanalysis_builder.cc
+  src/model/subanalysis_builder_payout.cc
   src/solve/force_model.cc
   src/solve/force_model_assembly.cc
   src/solve/force_model_drag.cc
@@ -94,7 +97,6 @@ set(SEADYN_CORE_SOURCES
   src/solve/dynamics.cc
   src/solve/mass.cc
   src/solve/payout.cc
-  src/solve/payout_reader.cc
   src/analysis/inventory.cc
   src/analysis/check.cc
   src/analysis/mode.cc

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sao_shims.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"
 #include "seadyn/model/builder.h"

@@ -28,46 +28,8 @@ namespace fs = std::filesystem;
 
 const fs::path kSourceDir = SEADYN_SOURCE_DIR;
 
-// The solvers that still take the deck's SAO records (deck::Sao) instead of a resolved
-// subanalysis (doc/known-issues.md). The list only shrinks: a file here that no longer reads the
-// deck fails the test until it is taken off.
-const std::vector<std::string> kStillReadingTheDeck = {
-    "include/seadyn/solve/dynamics.h",
-    "include/seadyn/solve/force_model.h",
-    "include/seadyn/solve/integrator_context.h",
-    "include/seadyn/solve/payout.h",
-    "include/seadyn/solve/static_solver.h",
-    "include/seadyn/solve/stepper.h",
-    "include/seadyn/solve/tsss.h",
-    "src/solve/force_model_setup.cc",
-    "src/solve/integrator_context.cc",
-    "src/solve/payout.cc",
-    "src/solve/payout_internal.h",
-    "src/solve/payout_reader.cc",
-    "src/solve/stepper.cc",
-};
-
-bool StillReadingTheDeck(const std::string& violation) {
-  for (const std::string& file : kStillReadingTheDeck) {
-    if (violation.rfind(file + ":", 0) == 0 &&
-        violation.find("read the deck") != std::string::npos) {
-      return true;
-    }
-  }
-  return false;
-}
-
 TEST(Layering, EveryIncludeFollowsTheModuleOrder) {
-  const std::vector<std::string> violations = layering::Violations(kSourceDir);
-  for (const std::string& v : violations) {
-    if (!StillReadingTheDeck(v)) ADD_FAILURE() << v;
-  }
-  for (const std::string& file : kStillReadingTheDeck) {
-    const bool reads = std::any_of(violations.begin(), violations.end(), [&](const std::string& v) {
-      return v.rfind(file + ":", 0) == 0;
-    });
-    EXPECT_TRUE(reads) << file << " no longer reads the deck: take it off kStillReadingTheDeck";
-  }
+  for (const std::string& v : layering::Violations(kSourceDir)) ADD_FAILURE() << v;
 }
 
 TEST(Layering, TheCheckSeesEveryModule) {

@@ -7,10 +7,13 @@
 
 #include "analysis_parts.h"
 #include "seadyn/common/format.h"
+#include "seadyn/model/subanalysis_builder.h"
 
 namespace seadyn::analysis {
 
-std::vector<std::string> Analysis::Unsupported(const AnalysisInput&) const { return {}; }
+std::vector<std::string> Analysis::Unsupported(const AnalysisInput& in) const {
+  return model::UnsupportedRecords(in.model, in.sao, in.context.definition);
+}
 
 std::unique_ptr<Analysis> MakeAnalysis(deck::SaoType type) {
   switch (type) {
@@ -40,31 +43,18 @@ namespace internal {
 
 const char* const kLater = " not supported yet";
 
-std::string Line(const deck::RawRecord& raw) { return "line " + std::to_string(raw.pos.line); }
+bool Resolve(const AnalysisInput& in, model::Subanalysis* sub, std::vector<std::string>* messages) {
+  model::SubanalysisContext context;
+  context.diags = in.context.diags;
+  context.label = in.context.label;
+  context.user_models = in.model.user_models.get();  // DRAG, CURU expressions (may be null)
+  context.definition = in.context.definition;
+  return model::BuildSubanalysis(in.model, in.sao, in.start, context, sub, messages);
+}
 
-std::vector<std::string> UnsupportedLoads(const AnalysisInput& in) {
-  const deck::Sao& sao = in.sao;
-  const deck::ProblemDefinition* definition = in.context.definition;
-  std::vector<std::string> why;
-  if (definition != nullptr) {
-    for (const deck::ShipRecord& s : definition->ship) {
-      why.push_back("SHIP record " + std::to_string(s.ordinal) + " (" + Line(s.raw) +
-                    "): ships are" + kLater);
-    }
-  } else if (!in.model.ships.empty()) {
-    why.push_back("SHIP records: ships are" + std::string(kLater));
-  }
-  if (sao.surf) {
-    why.push_back("SURF record (" + Line(sao.surf->raw) + "): surface currents are" + kLater);
-  }
-  if (sao.wind) {
-    why.push_back("WIND record (" + Line(sao.wind->raw) + "): surface winds are" + kLater);
-  }
-  if (sao.step && (sao.step->heading_increment != 0.0 || sao.step->heading_total != 0.0)) {
-    why.push_back("STEP record (" + Line(sao.step->raw) +
-                  "), words 4-5 (HEDINC, HEDEND): heading sweeps are" + kLater);
-  }
-  return why;
+solve::SetupErrorSink SetupSink(deck::Diagnostics* diags) {
+  if (diags == nullptr) return {};
+  return [diags](const std::string& text) { diags->Error(deck::SourcePos{}, text); };
 }
 
 AnalysisOutput NotRun(const AnalysisInput& in, std::vector<std::string> messages) {

@@ -1,7 +1,6 @@
 #pragma once
 // The pieces the analyses share (not a public header): the factories the registry calls, the
-// "not supported yet" checks of the solvers that take loads (DEAD, LIVE, TSSS, DYN), and the
-// conversions from the solvers' results.
+// resolution of the SAO, and the conversions from the solvers' results.
 
 #include <memory>
 #include <string>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "seadyn/analysis/analysis.h"
+#include "seadyn/model/subanalysis.h"
 #include "seadyn/solve/static_solver.h"
 
 namespace seadyn::analysis::internal {
@@ -23,12 +23,13 @@ std::unique_ptr<Analysis> MakeChekAnalysis();
 /// " not supported yet".
 extern const char* const kLater;
 
-/// "line 12".
-std::string Line(const deck::RawRecord& raw);
+/// The SAO of `in` resolved for its model and start State (model::BuildSubanalysis with the
+/// context's diagnostics, label and problem definition, and the model's user models). False
+/// with the messages when it cannot run.
+bool Resolve(const AnalysisInput& in, model::Subanalysis* sub, std::vector<std::string>* messages);
 
-/// The messages for the records DEAD, LIVE, TSSS and DYN cannot run yet: the problem's SHIP
-/// records, SURF, WIND, and heading sweeps (STEP words 4-5). Empty when there are none.
-std::vector<std::string> UnsupportedLoads(const AnalysisInput& in);
+/// The solvers' setup errors as position-less deck errors in `diags` (empty when null).
+solve::SetupErrorSink SetupSink(deck::Diagnostics* diags);
 
 /// A failed output with `messages` (the state is the start; nothing solved).
 AnalysisOutput NotRun(const AnalysisInput& in, std::vector<std::string> messages);

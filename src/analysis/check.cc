@@ -15,6 +15,8 @@
 namespace seadyn::analysis {
 namespace {
 
+deck::SourcePos Position(const model::SourcePoint& p) { return deck::SourcePos{p.line, p.column}; }
+
 // The messages of this file. Section 10.2 texts (first part, upper case, exactly as the manual
 // prints them, with the numbers filled in):
 //   ANCHOR NOT ON BOTTOM AT NODE n
@@ -40,11 +42,11 @@ namespace {
 //   FREQ IS NOT SUPPORTED YET: ...
 //   TWO BUOYS OF O.D. x IN THE INVENTORY: ...
 
-int CodeOf(const deck::CheckRequest& r) {
+int CodeOf(const model::ComponentCheckRequest& r) {
   return std::visit([](auto t) { return static_cast<int>(t); }, r.component);
 }
 
-std::string NameOf(const deck::CheckRequest& r) {
+std::string NameOf(const model::ComponentCheckRequest& r) {
   return std::visit([](auto t) { return std::string(ComponentName(t)); }, r.component);
 }
 
@@ -112,18 +114,18 @@ bool EndForce(const model::Model& model, const model::State& state, const Attach
 }
 
 /// The caller's factors with the SAO's BFAC records applied (check.h, CheckContext).
-BottomFactors EffectiveBottomFactors(const deck::Sao& sao, const CheckContext& context,
-                                     const std::string& label) {
+BottomFactors EffectiveBottomFactors(const model::ComponentChecks& checks,
+                                     const CheckContext& context, const std::string& label) {
   BottomFactors f = context.bottom_factors;
-  constexpr deck::AnchorType kTypes[] = {deck::AnchorType::kNavyStockless,
-                                         deck::AnchorType::kNavshipsLightweight,
-                                         deck::AnchorType::kNavfacStato};
+  constexpr model::AnchorType kTypes[] = {model::AnchorType::kNavyStockless,
+                                          model::AnchorType::kNavshipsLightweight,
+                                          model::AnchorType::kNavfacStato};
   for (const bool specific : {false, true}) {
-    for (const deck::BottomFactorRecord& b : sao.bottom_factors) {
+    for (const model::BottomFactorRequest& b : checks.bottom_factors) {
       if (b.anchor.has_value() != specific) continue;
       const std::string from = label + ", " + deck::RecordLabel("BFAC", b.ordinal) + " (line " +
-                               std::to_string(b.raw.pos.line) + ")";
-      for (deck::AnchorType t : kTypes) {
+                               std::to_string(b.source.line) + ")";
+      for (model::AnchorType t : kTypes) {
         if (!b.anchor || *b.anchor == t) f.Set(t, b.bottom, b.factor, from);
       }
     }
@@ -162,19 +164,19 @@ bool OnElasticSeabed(const model::Model& model, const model::State& state, int n
 }
 
 /// FREQ and CONF (7.4.1, 7.4.2 note 3): the notes (no request is skipped).
-void NoteConfAndFreq(const deck::Sao& sao, const CheckContext& context, const std::string& label,
-                     solve::Summary* summary) {
-  const bool after_freq = context.previous && *context.previous == deck::SaoType::kFreq;
-  if (sao.conf) {
+void NoteConfAndFreq(const model::ComponentChecks& checks, const CheckContext& context,
+                     const std::string& label, solve::Summary* summary) {
+  const bool after_freq = context.previous && *context.previous == model::SaoType::kFreq;
+  if (checks.conf_heading_set) {
     const std::string head =
-        "CONF (WAVE HEADING SET " + std::to_string(sao.conf->heading_set) + ") IGNORED: ";
+        "CONF (WAVE HEADING SET " + std::to_string(*checks.conf_heading_set) + ") IGNORED: ";
     std::string why = after_freq ? "FREQ is not supported yet, so there are no dynamic tensions"
                                  : "the previous subanalysis is not FREQ (section 7.4.1)";
     const std::string msg =
         head + why + "; the present state is checked (" + label + ", CONF record)";
     summary->messages.push_back(msg);
     if (context.diags != nullptr) {
-      context.diags->Warning(sao.conf->raw.pos, label + ", CONF record: " + head + why);
+      context.diags->Warning(Position(checks.conf_source), label + ", CONF record: " + head + why);
     }
   } else if (after_freq) {
     summary->messages.push_back(
@@ -200,7 +202,7 @@ struct RequestContext {
 };
 
 /// The request's words in its outcome.
-ComponentCheck NewCheck(const deck::CheckRequest& req) {
+ComponentCheck NewCheck(const model::ComponentCheckRequest& req) {
   ComponentCheck c;
   c.kind = req.kind;
   c.id = req.id;
@@ -214,10 +216,10 @@ ComponentCheck NewCheck(const deck::CheckRequest& req) {
 }
 
 /// The request's node or element number.
-std::optional<Skip> CheckNumber(const RequestContext& rc, const deck::CheckRequest& req) {
+std::optional<Skip> CheckNumber(const RequestContext& rc, const model::ComponentCheckRequest& req) {
   const int nn = rc.model.node_count();
   const int ne = rc.model.element_count();
-  const bool on_node = req.kind != deck::CheckKind::kLine;
+  const bool on_node = req.kind != model::CheckKind::kLine;
   if (on_node && (req.id < 1 || req.id > nn)) {
     return Skip{"INVALID NODE NUMBER = " + std::to_string(req.id),
                 "the model has " + std::to_string(nn) + " nodes"};
@@ -231,14 +233,14 @@ std::optional<Skip> CheckNumber(const RequestContext& rc, const deck::CheckReque
 
 /// The component's entry in the inventory (CMPID): its capacity (before the bottom factor),
 /// stock number, weight, size. Skip "INVALID COMPONENT TYPE" when there is none.
-std::optional<Skip> InventoryEntry(const RequestContext& rc, const deck::CheckRequest& req,
-                                   ComponentCheck* c) {
+std::optional<Skip> InventoryEntry(const RequestContext& rc,
+                                   const model::ComponentCheckRequest& req, ComponentCheck* c) {
   const Inventory& inventory = rc.inventory;
   const model::InventoryFactors& factors = rc.factors;
   const std::string of_size = " of size " + common::FormatG(req.component_id);
   const std::string in_appendix = " in the inventory (appendix D)";
   const std::string invalid = "INVALID COMPONENT TYPE";
-  if (const auto* a = std::get_if<deck::AnchorType>(&req.component)) {
+  if (const auto* a = std::get_if<model::AnchorType>(&req.component)) {
     const AnchorInventoryEntry* e = FindAnchor(inventory, *a, req.component_id);
     if (e == nullptr) {
       return Skip{invalid, "no " + c->component + " anchor of weight " +
@@ -249,7 +251,7 @@ std::optional<Skip> InventoryEntry(const RequestContext& rc, const deck::CheckRe
     c->component_weight = e->weight * factors.force_factor;
     return std::nullopt;
   }
-  if (std::holds_alternative<deck::BuoyType>(req.component)) {
+  if (std::holds_alternative<model::BuoyType>(req.component)) {
     const BuoyInventoryEntry* e = FindBuoy(inventory, req.component_id);
     if (e == nullptr) {
       return Skip{invalid, "no bar riser chain buoy of O.D. " + common::FormatG(req.component_id) +
@@ -261,8 +263,8 @@ std::optional<Skip> InventoryEntry(const RequestContext& rc, const deck::CheckRe
     c->size = e->outside_diameter * factors.buoy_length_factor;
     return std::nullopt;
   }
-  const deck::LineType lt = std::get<deck::LineType>(req.component);
-  if (lt == deck::LineType::kChain) {
+  const model::LineType lt = std::get<model::LineType>(req.component);
+  if (lt == model::LineType::kChain) {
     const ChainInventoryEntry* e = FindChain(inventory, req.component_id);
     if (e == nullptr) return Skip{invalid, "no CHAIN" + of_size + in_appendix};
     c->capacity = e->strength * factors.force_factor;
@@ -287,19 +289,19 @@ std::optional<Skip> InventoryEntry(const RequestContext& rc, const deck::CheckRe
 
 /// The capacity: CAPY, or the inventory's (with the anchor's bottom factor). `*note`: a note
 /// on the inventory entry used (empty: none).
-std::optional<Skip> Capacity(const RequestContext& rc, const deck::CheckRequest& req,
+std::optional<Skip> Capacity(const RequestContext& rc, const model::ComponentCheckRequest& req,
                              ComponentCheck* c, std::string* note) {
   if (req.capacity) {
     c->capacity = *req.capacity;
     return std::nullopt;
   }
   bool no_inventory_code = false;
-  if (const auto* a = std::get_if<deck::AnchorType>(&req.component)) {
+  if (const auto* a = std::get_if<model::AnchorType>(&req.component)) {
     no_inventory_code = static_cast<int>(*a) >= 4;
-  } else if (const auto* b = std::get_if<deck::BuoyType>(&req.component)) {
-    no_inventory_code = *b == deck::BuoyType::kSpherical;
-  } else if (const auto* l = std::get_if<deck::LineType>(&req.component)) {
-    no_inventory_code = *l == deck::LineType::kOther;
+  } else if (const auto* b = std::get_if<model::BuoyType>(&req.component)) {
+    no_inventory_code = *b == model::BuoyType::kSpherical;
+  } else if (const auto* l = std::get_if<model::LineType>(&req.component)) {
+    no_inventory_code = *l == model::LineType::kOther;
   }
   if (req.component_id == 0.0) {
     return Skip{"CAPACITY AND COMPONENT ID BOTH ZERO", "give CAPY (word 5) or CMPID (word 6)"};
@@ -315,7 +317,7 @@ std::optional<Skip> Capacity(const RequestContext& rc, const deck::CheckRequest&
                 "give INVE or the capacity CAPY (word 5)"};
   }
   if (std::optional<Skip> skip = InventoryEntry(rc, req, c)) return skip;
-  if (const auto* a = std::get_if<deck::AnchorType>(&req.component)) {
+  if (const auto* a = std::get_if<model::AnchorType>(&req.component)) {
     if (!req.bottom) {
       return Skip{"NO BOTTOM FACTOR CODE",
                   "an inventory anchor needs the bottom factor code JCODE (word 4, 1 to 5)"};
@@ -334,7 +336,7 @@ std::optional<Skip> Capacity(const RequestContext& rc, const deck::CheckRequest&
     c->capacity *= *f;
   }
   c->from_inventory = true;
-  if (std::holds_alternative<deck::BuoyType>(req.component) &&
+  if (std::holds_alternative<model::BuoyType>(req.component) &&
       CountBuoys(rc.inventory, req.component_id) > 1) {
     *note = "TWO BUOYS OF O.D. " + common::FormatG(req.component_id) +
             " IN THE INVENTORY: THE FIRST (HEIGHT " +
@@ -344,7 +346,7 @@ std::optional<Skip> Capacity(const RequestContext& rc, const deck::CheckRequest&
 }
 
 /// LINE: the demand is the element's tension.
-std::optional<Skip> LineDemand(const RequestContext& rc, const deck::CheckRequest& req,
+std::optional<Skip> LineDemand(const RequestContext& rc, const model::ComponentCheckRequest& req,
                                ComponentCheck* c) {
   const int e = req.id - 1;
   if (!rc.state.active[static_cast<std::size_t>(e)]) {
@@ -357,7 +359,7 @@ std::optional<Skip> LineDemand(const RequestContext& rc, const deck::CheckReques
 
 /// ANCH, BUOY: the lines' force on the node; the demand is its horizontal part (its magnitude
 /// for a vertical-load anchor) or, for a buoy, its downward part.
-std::optional<Skip> NodeDemand(const RequestContext& rc, const deck::CheckRequest& req,
+std::optional<Skip> NodeDemand(const RequestContext& rc, const model::ComponentCheckRequest& req,
                                ComponentCheck* c) {
   const model::Model& model = rc.model;
   const model::State& state = rc.state;
@@ -368,7 +370,7 @@ std::optional<Skip> NodeDemand(const RequestContext& rc, const deck::CheckReques
   }
   const std::vector<Attachment> lines = LinesAt(model, state, req.id);
   c->lines = static_cast<int>(lines.size());
-  const std::string what = req.kind == deck::CheckKind::kAnchor ? "ANCHOR" : "BUOY";
+  const std::string what = req.kind == model::CheckKind::kAnchor ? "ANCHOR" : "BUOY";
   const std::string at = " AT NODE " + std::to_string(req.id);
   if (lines.empty()) return Skip{"NO LINES CONNECTED TO NODE " + std::to_string(req.id), ""};
   bool bottom_limit = false;
@@ -381,7 +383,7 @@ std::optional<Skip> NodeDemand(const RequestContext& rc, const deck::CheckReques
   if (c->lines > 20) {
     return Skip{"MORE THAN TWENTY LINES ON " + what + at, std::to_string(c->lines) + " lines"};
   }
-  if (req.kind == deck::CheckKind::kAnchor) {
+  if (req.kind == model::CheckKind::kAnchor) {
     // On the bottom: held in its vertical component in the state (a fixed node, or an
     // imposed bottom limit); a node with only a bottom limit that is not imposed, or a
     // free node, has lifted off (or never reached) the bottom (reading of 7.4.2 note 4).
@@ -402,7 +404,7 @@ std::optional<Skip> NodeDemand(const RequestContext& rc, const deck::CheckReques
   c->line_force = total;
   c->vertical = total.dot(up);
   c->horizontal = (total - c->vertical * up).norm();
-  if (req.kind == deck::CheckKind::kAnchor) {
+  if (req.kind == model::CheckKind::kAnchor) {
     c->demand = req.vertical_load ? total.norm() : c->horizontal;
   } else {
     c->demand = std::max(0.0, -c->vertical);
@@ -412,23 +414,23 @@ std::optional<Skip> NodeDemand(const RequestContext& rc, const deck::CheckReques
 
 }  // namespace
 
-std::string_view KindKeyword(deck::CheckKind kind) {
+std::string_view KindKeyword(model::CheckKind kind) {
   switch (kind) {
-    case deck::CheckKind::kAnchor:
+    case model::CheckKind::kAnchor:
       return "ANCH";
-    case deck::CheckKind::kBuoy:
+    case model::CheckKind::kBuoy:
       return "BUOY";
-    case deck::CheckKind::kLine:
+    case model::CheckKind::kLine:
       return "LINE";
   }
   return "?";
 }
 
-CheckResult RunChecks(const model::Model& model, const deck::Sao& sao, const CheckContext& context,
-                      const model::State& state) {
+CheckResult RunChecks(const model::Model& model, const model::Subanalysis& sub,
+                      const CheckContext& context, const model::State& state) {
   CheckResult result;
   solve::Summary& summary = result.summary;
-  const std::string label = context.label.empty() ? "CHEK subanalysis" : context.label;
+  const std::string label = sub.label.empty() ? "CHEK subanalysis" : sub.label;
   const Inventory& inventory =
       context.inventory != nullptr ? *context.inventory : StandardInventory();
   const int nn = model.node_count();
@@ -443,16 +445,16 @@ CheckResult RunChecks(const model::Model& model, const deck::Sao& sao, const Che
     return result;
   }
   summary.status = solve::SolveStatus::kCompleted;
-  NoteConfAndFreq(sao, context, label, &summary);
+  NoteConfAndFreq(sub.checks, context, label, &summary);
   if (model.inventory && model.inventory->print_inventory) {
     result.inventory_listing = InventoryListing(inventory);
   }
   const RequestContext rc{model, state, inventory,
                           model.inventory ? *model.inventory : model::InventoryFactors{},
-                          EffectiveBottomFactors(sao, context, label)};
+                          EffectiveBottomFactors(sub.checks, context, label)};
 
   int counts[3] = {0, 0, 0};
-  for (const deck::CheckRequest& req : sao.checks) {
+  for (const model::ComponentCheckRequest& req : sub.checks.requests) {
     const std::string_view kw = KindKeyword(req.kind);
     const int ordinal = ++counts[static_cast<int>(req.kind)];
     const std::string rec_label = label + ", " + deck::RecordLabel(kw, ordinal);
@@ -465,7 +467,8 @@ CheckResult RunChecks(const model::Model& model, const deck::Sao& sao, const Che
       summary.messages.push_back(note + " (" + rec_label + ")");
     }
     if (!skip)
-      skip = req.kind == deck::CheckKind::kLine ? LineDemand(rc, req, &c) : NodeDemand(rc, req, &c);
+      skip =
+          req.kind == model::CheckKind::kLine ? LineDemand(rc, req, &c) : NodeDemand(rc, req, &c);
     if (skip) {
       const std::string head = skip->head;
       const std::string& detail = skip->detail;
@@ -477,8 +480,8 @@ CheckResult RunChecks(const model::Model& model, const deck::Sao& sao, const Che
           head + "; " + skipped + " (" + rec_label + ")" + (detail.empty() ? "" : ": " + detail);
       summary.messages.push_back(c.message);
       if (context.diags != nullptr) {
-        context.diags->Warning(req.raw.pos, rec_label + ": " + head + "; " + skipped +
-                                                (detail.empty() ? "" : ": " + detail));
+        context.diags->Warning(Position(req.source), rec_label + ": " + head + "; " + skipped +
+                                                         (detail.empty() ? "" : ": " + detail));
       }
       result.checks.push_back(c);
       continue;
@@ -499,7 +502,7 @@ std::string CheckTable(const CheckResult& result) {
   s += buf;
   for (const ComponentCheck& c : result.checks) {
     const std::string cmpid = c.component_id != 0.0 ? common::FormatG(c.component_id) : "-";
-    const std::string lines = c.kind == deck::CheckKind::kLine ? "-" : std::to_string(c.lines);
+    const std::string lines = c.kind == model::CheckKind::kLine ? "-" : std::to_string(c.lines);
     if (c.skipped) {
       std::snprintf(buf, sizeof buf, "%-5s %6d  %-22s %10s %5s %12s %12s %6s %8s  %s\n",
                     std::string(KindKeyword(c.kind)).c_str(), c.id, c.component.c_str(),

@@ -16,11 +16,13 @@ class ChekAnalysis : public Analysis {
 
   AnalysisOutput Run(const AnalysisInput& in) const override {
     // RunChecks names what it cannot do itself.
+    model::Subanalysis sub;
+    std::vector<std::string> why;
+    if (!Resolve(in, &sub, &why)) return NotRun(in, std::move(why));
     CheckContext context;
     context.diags = in.context.diags;
-    context.label = in.context.label;
     context.previous = in.context.previous;
-    CheckResult r = RunChecks(in.model, in.sao, context, in.start);
+    CheckResult r = RunChecks(in.model, sub, context, in.start);
     AnalysisOutput out;
     out.summary = SummaryOf(in.sao, std::move(r.summary), false);
     out.state = in.start;

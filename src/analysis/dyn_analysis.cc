@@ -14,24 +14,21 @@ class DynAnalysis : public Analysis {
  public:
   deck::SaoType type() const override { return deck::SaoType::kDyn; }
 
-  std::vector<std::string> Unsupported(const AnalysisInput& in) const override {
-    return UnsupportedLoads(in);
-  }
-
   AnalysisOutput Run(const AnalysisInput& in) const override {
     std::vector<std::string> why = Unsupported(in);
     if (!why.empty()) return NotRun(in, std::move(why));
     const deck::Sao& sao = in.sao;
     const std::optional<Continuation>& continuation = in.context.continuation;
+    model::Subanalysis sub;
+    const bool resolved = Resolve(in, &sub, &why);
     solve::DynamicContext context;
-    context.diags = in.context.diags;
-    context.label = in.context.label;
+    context.setup_errors = SetupSink(in.context.diags);
     context.user_models = in.model.user_models.get();
     context.continuation = continuation.has_value();
-    solve::DynamicOptions options = solve::DynamicOptions::FromSao(sao);
+    solve::DynamicOptions options = solve::DynamicOptions::FromSubanalysis(sub);
     model::State from = in.start;
     if (continuation) {
-      // BETNEW of the REST record counts as given (FromSao only sees the TIME record's words).
+      // BETNEW of the REST record counts as given (the subanalysis has the TIME record's words).
       if (continuation->beta != 0.0) {
         options.beta = continuation->beta;
         options.beta_given = true;
@@ -48,7 +45,15 @@ class DynAnalysis : public Analysis {
                       continuation ? in.start.time : options.t0, options.tmax);
       context.progress = [progress](double t, double tmax) { return progress->Update(t, tmax); };
     }
-    solve::DynamicResult r = solve::SolveDynamic(in.model, sao, options, context, std::move(from));
+    solve::DynamicResult r;
+    if (resolved) {
+      r = solve::SolveDynamic(in.model, sub, options, context, std::move(from));
+    } else {
+      r.method = options.method;
+      r.summary.status = solve::SolveStatus::kFailed;
+      r.summary.messages = std::move(why);
+      r.state = in.start;
+    }
     if (progress != nullptr) progress->End(r.state.time);
     TimeDomainDetail detail;
     detail.integrator = std::string(solve::ToString(r.method));

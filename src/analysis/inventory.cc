@@ -14,7 +14,7 @@ namespace {
 Inventory MakeStandardInventory() {
   Inventory inv;
   inv.anchors = {
-      {deck::AnchorType::kNavyStockless,
+      {model::AnchorType::kNavyStockless,
        "NAVY STD STOCKLESS",
        {
            {.30000E+04, "C2040-516-7758", .21000E+05},
@@ -31,7 +31,7 @@ Inventory MakeStandardInventory() {
            {.30000E+05, "C2040-272-2243", .21000E+06},
            {.40000E+05, "C2040-277-2423", .28000E+06},
        }},
-      {deck::AnchorType::kNavshipsLightweight,
+      {model::AnchorType::kNavshipsLightweight,
        "NAVSHIP(LWT)",
        {
            {.10000E+03, "H2040-377-8600", .28374E+04},
@@ -51,7 +51,7 @@ Inventory MakeStandardInventory() {
            {.10000E+05, "H2040-377-8612", .12385E+06},
            {.13000E+05, "H2040-377-8613", .15358E+06},
        }},
-      {deck::AnchorType::kNavfacStato,
+      {model::AnchorType::kNavfacStato,
        "NAVFAC STATO",
        {
            {.20000E+03, "2CF2040-800-9659", .40000E+04},
@@ -164,14 +164,14 @@ const Inventory& StandardInventory() {
   return kInventory;
 }
 
-const AnchorInventoryTable* FindAnchorTable(const Inventory& inventory, deck::AnchorType type) {
+const AnchorInventoryTable* FindAnchorTable(const Inventory& inventory, model::AnchorType type) {
   for (const AnchorInventoryTable& t : inventory.anchors) {
     if (t.type == type) return &t;
   }
   return nullptr;
 }
 
-const AnchorInventoryEntry* FindAnchor(const Inventory& inventory, deck::AnchorType type,
+const AnchorInventoryEntry* FindAnchor(const Inventory& inventory, model::AnchorType type,
                                        double weight) {
   const AnchorInventoryTable* t = FindAnchorTable(inventory, type);
   if (t == nullptr) return nullptr;
@@ -253,21 +253,21 @@ std::string InventoryListing(const Inventory& inventory) {
 // ---------------------------------------------------------------------------------------------
 // Bottom factors
 
-std::optional<double> BottomFactors::Get(deck::AnchorType type, deck::BottomType bottom) const {
+std::optional<double> BottomFactors::Get(model::AnchorType type, model::BottomType bottom) const {
   const int t = static_cast<int>(type);
   const int b = static_cast<int>(bottom);
   if (t < 1 || t > 3 || b < 1 || b > 5) return std::nullopt;
   return factor[static_cast<std::size_t>(t - 1)][static_cast<std::size_t>(b - 1)];
 }
 
-std::string_view BottomFactors::Source(deck::AnchorType type, deck::BottomType bottom) const {
+std::string_view BottomFactors::Source(model::AnchorType type, model::BottomType bottom) const {
   const int t = static_cast<int>(type);
   const int b = static_cast<int>(bottom);
   if (t < 1 || t > 3 || b < 1 || b > 5) return {};
   return source[static_cast<std::size_t>(t - 1)][static_cast<std::size_t>(b - 1)];
 }
 
-void BottomFactors::Set(deck::AnchorType type, deck::BottomType bottom, double value,
+void BottomFactors::Set(model::AnchorType type, model::BottomType bottom, double value,
                         std::string_view from) {
   const int t = static_cast<int>(type);
   const int b = static_cast<int>(bottom);
@@ -283,71 +283,71 @@ BottomFactors DefaultBottomFactors() {
   // bottom (reading). Codes 2-5: not found in the public sources the manual cites (NAVFAC
   // DM-26, 1968; the NCEL handbooks): left unknown, never guessed (inventory.h, which also
   // records the second-hand Crenshaw table found and not adopted).
-  for (deck::AnchorType t :
-       {deck::AnchorType::kNavyStockless, deck::AnchorType::kNavshipsLightweight,
-        deck::AnchorType::kNavfacStato}) {
-    f.Set(t, deck::BottomType::kCompactedSand, 1.0, BottomFactors::kAppendixDSource);
+  for (model::AnchorType t :
+       {model::AnchorType::kNavyStockless, model::AnchorType::kNavshipsLightweight,
+        model::AnchorType::kNavfacStato}) {
+    f.Set(t, model::BottomType::kCompactedSand, 1.0, BottomFactors::kAppendixDSource);
   }
   return f;
 }
 
-std::string_view BottomName(deck::BottomType bottom) {
+std::string_view BottomName(model::BottomType bottom) {
   switch (bottom) {
-    case deck::BottomType::kCompactedSand:
+    case model::BottomType::kCompactedSand:
       return "COMPACTED SAND";
-    case deck::BottomType::kStiffDenseClay:
+    case model::BottomType::kStiffDenseClay:
       return "STIFF DENSE CLAY";
-    case deck::BottomType::kStickyClay:
+    case model::BottomType::kStickyClay:
       return "STICKY CLAY OF MEDIUM DENSITY";
-    case deck::BottomType::kSoftMud:
+    case model::BottomType::kSoftMud:
       return "SOFT MUD, LOOSE COARSE SAND, GRAVEL";
-    case deck::BottomType::kHardBottom:
+    case model::BottomType::kHardBottom:
       return "HARD BOTTOM (ROCK, SHALE, BOULDERS)";
   }
   return "?";
 }
 
-std::string_view ComponentName(deck::AnchorType type) {
+std::string_view ComponentName(model::AnchorType type) {
   switch (type) {
-    case deck::AnchorType::kNavyStockless:
+    case model::AnchorType::kNavyStockless:
       return "NAVY STD STOCKLESS";
-    case deck::AnchorType::kNavshipsLightweight:
+    case model::AnchorType::kNavshipsLightweight:
       return "NAVSHIPS LIGHTWEIGHT";
-    case deck::AnchorType::kNavfacStato:
+    case model::AnchorType::kNavfacStato:
       return "NAVFAC STATO";
-    case deck::AnchorType::kImbedment:
+    case model::AnchorType::kImbedment:
       return "IMBEDMENT";
-    case deck::AnchorType::kStock:
+    case model::AnchorType::kStock:
       return "STOCK (ADMIRALTY)";
-    case deck::AnchorType::kMushroom:
+    case model::AnchorType::kMushroom:
       return "MUSHROOM";
   }
   return "?";
 }
 
-std::string_view ComponentName(deck::BuoyType type) {
+std::string_view ComponentName(model::BuoyType type) {
   switch (type) {
-    case deck::BuoyType::kBarRiserChain:
+    case model::BuoyType::kBarRiserChain:
       return "BAR RISER CHAIN";
-    case deck::BuoyType::kSpherical:
+    case model::BuoyType::kSpherical:
       return "SPHERICAL OR OTHER";
   }
   return "?";
 }
 
-std::string_view ComponentName(deck::LineType type) {
+std::string_view ComponentName(model::LineType type) {
   switch (type) {
-    case deck::LineType::kChain:
+    case model::LineType::kChain:
       return "CHAIN";
-    case deck::LineType::kNylon2in1:
+    case model::LineType::kNylon2in1:
       return "2-IN-1 NYLON";
-    case deck::LineType::kPowerBraid:
+    case model::LineType::kPowerBraid:
       return "2-IN-1 POWER BRAID";
-    case deck::LineType::kStableBraid:
+    case model::LineType::kStableBraid:
       return "2-IN-1 STABLE BRAID";
-    case deck::LineType::kBlueStreak:
+    case model::LineType::kBlueStreak:
       return "BLUE STREAK";
-    case deck::LineType::kOther:
+    case model::LineType::kOther:
       return "OTHER LINE";
   }
   return "?";

@@ -285,7 +285,7 @@ void ListModes(std::vector<Mode> modes, const std::string& label, ModeResult* re
   const int found = static_cast<int>(modes.size());
   std::vector<int> order(static_cast<std::size_t>(found));
   std::iota(order.begin(), order.end(), 0);
-  if (result->order == deck::ModeOrder::kIncreasingFrequency) {
+  if (result->order == model::ModeOrder::kIncreasingFrequency) {
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
       return modes[static_cast<std::size_t>(a)].eigenvalue <
              modes[static_cast<std::size_t>(b)].eigenvalue;
@@ -317,36 +317,33 @@ bool ModeContext::IsValid(std::string* why) const {
   return mass.IsValid(why);
 }
 
-ModeResult SolveModes(const model::Model& model, const deck::Sao& sao, const ModeContext& context,
-                      const model::State& state) {
+ModeResult SolveModes(const model::Model& model, const model::Subanalysis& sub,
+                      const ModeContext& context, const model::State& state) {
   ModeResult result;
   result.state = state;
   result.summary.status = solve::SolveStatus::kFailed;
-  const std::string label = context.label.empty() ? "MODE subanalysis" : context.label;
+  const std::string label = sub.label.empty() ? "MODE subanalysis" : sub.label;
   auto fail = [&](const std::string& message) {
     result.summary.status = solve::SolveStatus::kFailed;
     result.summary.messages.push_back(label + ": " + message);
     result.modes.clear();
     return result;
   };
-  if (sao.msol) {
-    result.order = sao.msol->order;
-    result.write_file = sao.msol->write_file;
-  }
+  result.order = sub.mode.order;
+  result.write_file = sub.mode.write_file;
   std::string why;
   if (!context.IsValid(&why)) return fail(why);
-  if (sao.type != deck::SaoType::kMode) return fail("NOT A MODE SUBANALYSIS");
+  if (sub.type != model::SaoType::kMode) return fail("NOT A MODE SUBANALYSIS");
   if (!model.flags.dynamics) return fail("PROB JDYN = -1: NO MASS TERMS (MODE NOT ALLOWED)");
 
   // The structure's tangent from the static problem of the MODE SAO (its FIX, FREE and MOVE
   // records; ForceModel::Create accepts MODE SAOs).
   solve::StaticContext sc;
-  sc.diags = context.diags;
-  sc.label = label;
+  sc.setup_errors = context.setup_errors;
   sc.user_models = context.user_models;
   solve::Summary failure;
   std::optional<solve::ForceModel> problem =
-      solve::ForceModel::Create(model, sao, sc, state, &failure);
+      solve::ForceModel::Create(model, sub, sc, state, &failure);
   if (!problem) {
     result.summary = failure;
     result.summary.status = solve::SolveStatus::kFailed;
@@ -377,7 +374,7 @@ ModeResult SolveModes(const model::Model& model, const deck::Sao& sao, const Mod
   const bool diagonal_mass = context.mass.kind == solve::MassMatrixKind::kLumpedDiagonal;
 
   // How many modes, which solver.
-  const int print_request = sao.msol ? sao.msol->print_count : 0;
+  const int print_request = sub.mode.print_count;
   const int nev = ModeCount(context, n, print_request);
   const bool dense = UseDense(context, n, nev);
   result.dense = dense;

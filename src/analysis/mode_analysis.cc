@@ -18,12 +18,14 @@ class ModeAnalysis : public Analysis {
 
   AnalysisOutput Run(const AnalysisInput& in) const override {
     // SolveModes names what it cannot do itself.
+    model::Subanalysis sub;
+    std::vector<std::string> why;
+    if (!Resolve(in, &sub, &why)) return NotRun(in, std::move(why));
     ModeContext context;
-    context.diags = in.context.diags;
-    context.label = in.context.label;
+    context.setup_errors = SetupSink(in.context.diags);
     context.mode_count = in.context.mode_count;
     context.user_models = in.model.user_models.get();
-    ModeResult r = SolveModes(in.model, in.sao, context, in.start);
+    ModeResult r = SolveModes(in.model, sub, context, in.start);
     AnalysisOutput out;
     out.summary = SummaryOf(in.sao, std::move(r.summary), false);
     out.state = in.start;

@@ -18,4 +18,9 @@ std::string Trim(std::string_view s) {
   return std::string(s.substr(b, e - b));
 }
 
+std::string NotDeclared(const std::string& what, int count, std::string_view noun) {
+  return what + " is not defined (PROB declares " + std::to_string(count) + " " +
+         std::string(noun) + (count == 1 ? "" : "s") + ")";
+}
+
 }  // namespace seadyn::common

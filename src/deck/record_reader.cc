@@ -142,11 +142,6 @@ std::string RecordReader::Alpha(int word, std::string_view /*name*/) {
   return s;
 }
 
-std::string NotDeclared(const std::string& what, int count, std::string_view noun) {
-  return what + " is not defined (PROB declares " + std::to_string(count) + " " +
-         std::string(noun) + (count == 1 ? "" : "s") + ")";
-}
-
 void SetupErrors::Word(const RawRecord& raw, const std::string& label, int word, const char* name,
                        const std::string& what) {
   std::string text = label + ", word " + std::to_string(word);

@@ -22,18 +22,18 @@ void AddFrame(Stepper& stepper, const model::State& state, std::vector<Frame>* f
 
 }  // namespace
 
-DynamicResult SolveDynamic(const model::Model& model, const deck::Sao& sao,
+DynamicResult SolveDynamic(const model::Model& model, const model::Subanalysis& sub,
                            const DynamicContext& context, model::State start) {
-  return SolveDynamic(model, sao, DynamicOptions::FromSao(sao), context, std::move(start));
+  return SolveDynamic(model, sub, DynamicOptions::FromSubanalysis(sub), context, std::move(start));
 }
 
-DynamicResult SolveDynamic(const model::Model& model, const deck::Sao& sao,
+DynamicResult SolveDynamic(const model::Model& model, const model::Subanalysis& sub,
                            const DynamicOptions& options, const DynamicContext& context,
                            model::State start) {
   DynamicResult result;
   result.method = options.method;
-  const std::string label = context.label.empty() ? std::string("DYN subanalysis") : context.label;
-  if (!sao.time) {
+  const std::string label = sub.label.empty() ? std::string("DYN subanalysis") : sub.label;
+  if (!sub.time) {
     result.summary.status = SolveStatus::kFailed;
     result.summary.messages.push_back(label + ": a TIME record is required");
     result.state = std::move(start);
@@ -41,7 +41,7 @@ DynamicResult SolveDynamic(const model::Model& model, const deck::Sao& sao,
   }
   model::State state = start;
   Summary failure;
-  std::optional<Stepper> stepper = Stepper::Create(model, &sao, options, context, &state, &failure);
+  std::optional<Stepper> stepper = Stepper::Create(model, sub, options, context, &state, &failure);
   if (!stepper) {
     result.summary = failure;
     result.state = std::move(start);
@@ -49,13 +49,13 @@ DynamicResult SolveDynamic(const model::Model& model, const deck::Sao& sao,
   }
   result.summary.messages = failure.messages;
 
-  const int nipr = sao.outp ? sao.outp->print_steps : 0;
-  const double dtout = sao.outp ? sao.outp->interval : 0.0;
-  const deck::SaveMode save_mode = sao.save ? sao.save->mode : deck::SaveMode::kNone;
-  const int save_every = sao.save ? sao.save->every : 0;
-  const double dtrsrt = sao.save ? sao.save->interval : 0.0;
-  const bool suppress_extra = sao.save && sao.save->suppress_extra_output;
-  const bool saving = dtrsrt > 0.0 || (save_mode != deck::SaveMode::kNone && save_every > 0);
+  const int nipr = sub.output.print_steps;
+  const double dtout = sub.output.interval;
+  const model::SaveMode save_mode = sub.save.mode;
+  const int save_every = sub.save.every;
+  const double dtrsrt = sub.save.interval;
+  const bool suppress_extra = sub.save.suppress_extra_output;
+  const bool saving = dtrsrt > 0.0 || (save_mode != model::SaveMode::kNone && save_every > 0);
   const double tmax = options.tmax;
   int output_count = 0;
 

@@ -43,15 +43,15 @@ ForceModel::ForceModel(ForceModel&&) noexcept = default;
 ForceModel& ForceModel::operator=(ForceModel&&) noexcept = default;
 ForceModel::~ForceModel() = default;
 
-std::optional<ForceModel> ForceModel::Create(const model::Model& model, const deck::Sao& sao,
+std::optional<ForceModel> ForceModel::Create(const model::Model& model,
+                                             const model::Subanalysis& sub,
                                              const StaticContext& context,
                                              const model::State& start, Summary* failure) {
   ForceModel p;
   p.model_ = &model;
-  p.sao_ = &sao;
   Summary local;
   Summary* summary = failure != nullptr ? failure : &local;
-  if (!p.Setup(context, start, summary)) {
+  if (!p.Setup(sub, context, start, summary)) {
     summary->status = SolveStatus::kFailed;
     return std::nullopt;
   }
@@ -91,7 +91,7 @@ LoadFactors ForceModel::FactorsAt(double load_factor) const {
 void ForceModel::ApplyPrescribed(double load_factor, Eigen::VectorXd* x) const {
   if (time_domain_) return;  // DYN/TSSS: the caller sets them from the TFUNs
   for (const PrescribedComponent& p : constraints_.prescribed) {
-    if (p.motion != deck::MotionCode::kDisplacement) continue;  // MODE: held at the start
+    if (p.motion != model::MotionCode::kDisplacement) continue;  // MODE: held at the start
     (*x)[p.component] = p.start + RampFactor(p.ramp, load_factor) * p.amplitude;
   }
 }
@@ -152,11 +152,11 @@ void ForceModel::SetupGravity(const model::State& start) {
           model::BodyGravityLoad(m, body, model::FluidIndexAt(m, p));
     }
   }
-  if (loads_.gravity_ramp != deck::Ramp::kHold && loads_.gravity.squaredNorm() > 0.0) {
+  if (loads_.gravity_ramp != model::Ramp::kHold && loads_.gravity.squaredNorm() > 0.0) {
     loads_.incremental = true;
   }
   for (const PointLoad& l : loads_.points) {
-    if (loads_.set_ramps[static_cast<std::size_t>(l.set)] != deck::Ramp::kHold) {
+    if (loads_.set_ramps[static_cast<std::size_t>(l.set)] != model::Ramp::kHold) {
       loads_.incremental = true;
     }
   }

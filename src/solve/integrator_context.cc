@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include "seadyn/deck/record_reader.h"
 #include "seadyn/physics/time_function.h"
 #include "seadyn/solve/integrator.h"
 
@@ -72,22 +71,22 @@ void Quintic(double p0, double v0, double a0, double p1, double v1, double a1, d
 
 /// A component moved by code 1 (from its value x_at, the origin or the limit coordinate),
 /// 2 or 3 with amplitude `amp` and the time function's value `fv`, over a step of h.
-void MoveComponent(deck::MotionCode motion, double amp, double x_at,
+void MoveComponent(model::MotionCode motion, double amp, double x_at,
                    const physics::TimeFunctionValue& fv, double h, double x0, double v0, double a0,
                    double* x, double* v, double* a) {
   switch (motion) {
-    case deck::MotionCode::kDisplacement:
-    case deck::MotionCode::kNone:
+    case model::MotionCode::kDisplacement:
+    case model::MotionCode::kNone:
       *x = x_at + amp * fv.value;
       *v = amp * fv.rate;
       *a = amp * fv.acceleration;
       break;
-    case deck::MotionCode::kVelocity:
+    case model::MotionCode::kVelocity:
       *v = amp * fv.value;
       *a = amp * fv.rate;
       *x = x0 + 0.5 * h * (v0 + *v);
       break;
-    case deck::MotionCode::kAcceleration:
+    case model::MotionCode::kAcceleration:
       *a = amp * fv.value;
       *v = v0 + 0.5 * h * (a0 + *a);
       *x = x0 + h * v0 + h * h * (a0 / 3.0 + *a / 6.0);
@@ -99,12 +98,12 @@ void MoveComponent(deck::MotionCode motion, double amp, double x_at,
 
 // --- Building ---------------------------------------------------------------------------------
 
-bool StepContext::Build(const model::State& start, deck::Diagnostics* diags,
-                        const physics::UserModels* context_user_models, Summary* failure) {
-  if (!BuildProblem(start, diags, context_user_models, failure)) return false;
+bool StepContext::Build(const model::State& start, const DynamicContext& context,
+                        Summary* failure) {
+  if (!BuildProblem(start, context, failure)) return false;
   CollectElements(start);
   CollectReleaseFactors();
-  if (!CollectSbuo(diags, failure)) return false;
+  CollectSbuo();
   const model::Gravity& grav = model->flags.gravity;
   if (!model->fluids.empty() && grav.axis >= 0) {
     surface_height = -grav.sign * model->fluids.front().surface;
@@ -116,17 +115,16 @@ bool StepContext::Build(const model::State& start, deck::Diagnostics* diags,
   return true;
 }
 
-bool StepContext::BuildProblem(const model::State& start, deck::Diagnostics* diags,
-                               const physics::UserModels* context_user_models, Summary* failure) {
+bool StepContext::BuildProblem(const model::State& start, const DynamicContext& context,
+                               Summary* failure) {
   n = 3 * model->node_count();
   ne = model->element_count();
   StaticContext sc;
-  sc.diags = diags;
-  sc.label = label;
-  sc.user_models = context_user_models;
-  problem = ForceModel::Create(*model, *sao, sc, start, failure);
+  sc.setup_errors = context.setup_errors;
+  sc.user_models = context.user_models;
+  problem = ForceModel::Create(*model, sub, sc, start, failure);
   if (!problem) return false;
-  user_models = context_user_models != nullptr ? context_user_models : model->user_models.get();
+  user_models = context.user_models != nullptr ? context.user_models : model->user_models.get();
   if (user_models != nullptr) user = physics::UserModelEvaluator::Create(*user_models);
   for (VectorXd* vec : {&x0, &v0, &a0, &xt, &vt, &x, &v, &a, &f, &f_prev, &rhs, &delta, &kv, &sums,
                         &elem_force, &rmod}) {
@@ -186,48 +184,20 @@ void StepContext::CollectReleaseFactors() {
   }
 }
 
-bool StepContext::CollectSbuo(deck::Diagnostics* diags, Summary* failure) {
+void StepContext::CollectSbuo() {
+  // The SBUO motions (resolved by the subanalysis builder), in this model's components.
   const model::Gravity& grav = model->flags.gravity;
   sbuo.clear();
-  for (std::size_t i = 0; i < sao->sbuo.size(); ++i) {
-    const deck::SbuoRecord& rec = sao->sbuo[i];
-    const std::string rl = label + ", SBUO record " + Num(static_cast<int>(i) + 1);
-    auto err = [&](int word, const char* name, const std::string& what) {
-      if (diags != nullptr) deck::WordError(diags, rec.raw, rl, word, name, what);
-      failure->messages.push_back(rl + ", word " + Num(word) + " (" + name + "): " + what);
-    };
-    if (rec.node < 1 || rec.node > model->node_count()) {
-      err(2, "NODSUR", deck::NotDeclared("node " + Num(rec.node), model->node_count(), "node"));
-      continue;
-    }
-    int limit = -1;
-    for (const model::LimitLocation& loc : model->limit_locations) {
-      if (loc.node.number == rec.node) limit = loc.limit_index;
-    }
-    if (limit < 0 || grav.axis < 0) {
-      err(2, "NODSUR", "node " + Num(rec.node) + " has no limit (LLOC) to hold it");
-      continue;
-    }
+  for (const model::SurfaceBodyMotion& m : sub.surface_motions) {
     Sbuo s;
-    s.component = 3 * (rec.node - 1) + grav.axis;
-    s.motion = rec.motion;
-    s.amplitude = rec.amplitude;
-    s.coordinate = model->limits[static_cast<std::size_t>(limit)].coordinate;
+    s.component = 3 * m.node + grav.axis;
+    s.motion = m.motion;
+    s.amplitude = m.amplitude;
+    s.coordinate = model->limits[static_cast<std::size_t>(m.limit)].coordinate;
     s.up = -grav.sign;
-    if (rec.time_function > 0) {
-      s.time_function = model->FindTimeFunction(rec.time_function);
-      if (s.time_function < 0) {
-        err(4, "IBS", "time function " + Num(rec.time_function) + " is not defined (TFUN)");
-        continue;
-      }
-    }
+    s.time_function = m.time_function;
     sbuo.push_back(s);
   }
-  if (!failure->messages.empty()) {
-    failure->status = SolveStatus::kFailed;
-    return false;
-  }
-  return true;
 }
 
 // --- Mass and flow ----------------------------------------------------------------------------
@@ -491,7 +461,7 @@ double StepContext::DNorm(const VectorXd& corr) const {
   const int nf = std::max(dofs.free_count(), 1);
   // In DYN the norm selection is the opposite of the static one (SOLU note 2): DERR > 0 is
   // relative to the step's displacement increment, DERR < 0 the RMS (L).
-  if (options.derr > 0.0) {
+  if (options.displacement_norm == model::DisplacementNormForm::kRelativeToIncrement) {
     const double floor = nf * (1e-10 * length_ref) * (1e-10 * length_ref);
     return std::sqrt(num / std::max(den, floor));
   }

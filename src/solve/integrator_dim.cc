@@ -57,7 +57,7 @@ TrialOutcome DimIntegrator::Try(const TrialStep& step, StepContext* context, Ste
     norms->previous = norms->last;
     norms->last = dn;
     if (!std::isfinite(dn)) return TrialOutcome::kDiverged;
-    if (dn <= std::abs(c.options.derr)) {
+    if (dn <= c.options.displacement_tolerance) {
       for (int q : dofs.free_components()) c.v[q] = c.vt[q] + gh * c.a[q];
       report->residual = dn;
       return TrialOutcome::kConverged;

@@ -43,11 +43,9 @@ TrialOutcome NewmarkIteratedIntegrator::Try(const TrialStep& step, StepContext* 
     norms->kount = it;
     DynamicResidual(context);
     if (it > 1) {
-      const double rn = ResidualNorm(dofs, c.rhs,
-                                     o.rerr > 0.0 ? ResidualNormForm::kRelativeToMaxTension
-                                                  : ResidualNormForm::kRmsAllComponents,
-                                     c.problem->LastMaxTension(), c.problem->load_scale());
-      if (norms->last <= std::abs(o.derr) && rn <= std::abs(o.rerr)) {
+      const double rn = ResidualNorm(dofs, c.rhs, o.residual_norm, c.problem->LastMaxTension(),
+                                     c.problem->load_scale());
+      if (norms->last <= o.displacement_tolerance && rn <= o.residual_tolerance) {
         report->residual = norms->last;
         return TrialOutcome::kConverged;
       }

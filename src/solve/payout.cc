@@ -6,13 +6,10 @@
 #include <utility>
 
 #include "payout_internal.h"
-#include "seadyn/deck/record_reader.h"
 #include "seadyn/physics/time_function.h"
 #include "seadyn/physics/user_models.h"
 
 namespace seadyn::solve {
-
-using deck::SetupErrors;
 
 using namespace payout_internal;  // NOLINT(build/namespaces): the file's own helpers
 
@@ -278,38 +275,53 @@ Payout::Payout(Payout&&) noexcept = default;
 Payout& Payout::operator=(Payout&&) noexcept = default;
 Payout::~Payout() = default;
 
-std::optional<Payout> Payout::Create(const model::Model& model, const deck::Sao& sao,
+std::optional<Payout> Payout::Create(const model::Model& model, const model::Subanalysis& sub,
                                      const StaticContext& context, const model::State& start,
                                      const PayoutOptions& options, Summary* failure) {
   Summary local;
   Summary* summary = failure != nullptr ? failure : &local;
   summary->status = SolveStatus::kFailed;
-  SetupErrors errors(context.diags, &summary->messages);
+  SetupErrors errors(&context.setup_errors, &summary->messages);
   Payout result;
   result.options_ = options;
-  result.sao_label_ =
-      context.label.empty() ? std::string(deck::Keyword(sao.type)) + " subanalysis" : context.label;
+  result.sao_label_ = sub.label;
   std::string why;
   if (!options.IsValid(&why)) {
-    errors.General(result.sao_label_ + ": payout options: " + why);
+    errors.Add(result.sao_label_ + ": payout options: " + why);
     return std::nullopt;
   }
   if (!SizesMatch(model, start)) {
-    errors.General(result.sao_label_ + ": the start state does not match the model's sizes");
+    errors.Add(result.sao_label_ + ": the start state does not match the model's sizes");
     return std::nullopt;
+  }
+  bool needs_user = false;
+  for (const model::PayoutEnd& spec : sub.payout_ends) {
+    End end;
+    end.label = spec.label;
+    end.base_rate = spec.rate;
+    end.amaxl = spec.mitosis_length;
+    end.increment = spec.element_increment;
+    end.grow_declared = spec.growth_elements;
+    end.growth_available = spec.growth_elements;
+    end.payout_node = spec.node;
+    end.payout_element = spec.element;
+    end.start_l0 = start.unstretched_lengths[spec.element];
+    end.entry_l0 = end.start_l0;
+    for (int e : spec.chain) end.chain.push_back({e, ChainEntry::kStart, -1});
+    end.line_length = end.LineLength(start);
+    if (spec.time_function >= 0) {
+      const model::TimeFunction& f = model.time_functions[U(spec.time_function)];
+      if (f.code < 0) needs_user = true;
+      end.tfun = static_cast<int>(result.time_functions_.size());
+      result.time_functions_.push_back(f);
+    }
+    result.ends_.push_back(std::move(end));
   }
   const physics::UserModels* user =
       context.user_models != nullptr ? context.user_models : model.user_models.get();
-  EndReader reader(model, sao, start, user, &errors, &result);
-  for (std::size_t k = 0; k < sao.payo.size(); ++k) {
-    const std::size_t before = summary->messages.size();
-    End end;
-    reader.Read(k, &end);
-    if (summary->messages.size() == before) result.ends_.push_back(std::move(end));
-  }
-  if (reader.needs_user() && user != nullptr) {
+  if (needs_user && user != nullptr) {
     result.evaluator_ = physics::UserModelEvaluator::Create(*user, &why);
-    if (result.evaluator_ == nullptr) errors.General(result.sao_label_ + ": " + why);
+    if (result.evaluator_ == nullptr) errors.Add(result.sao_label_ + ": " + why);
   }
   if (errors.any()) return std::nullopt;
   summary->status = SolveStatus::kCompleted;
@@ -327,11 +339,12 @@ bool Payout::AddLiveEnd(const model::Model& model, const model::State& state,
   const int p = spec.node.index();
   const int e = spec.element.index();
   if (p < 0 || p >= nn) {
-    return Fail(why, label + ": " + deck::NotDeclared("node " + Num(spec.node.number), nn, "node"));
+    return Fail(why,
+                label + ": " + common::NotDeclared("node " + Num(spec.node.number), nn, "node"));
   }
   if (e < 0 || e >= ne) {
     return Fail(why, label + ": " +
-                         deck::NotDeclared("element " + Num(spec.element.number), ne, "element"));
+                         common::NotDeclared("element " + Num(spec.element.number), ne, "element"));
   }
   const int inner = OtherEnd(model, e, p);
   if (inner < 0 || inner == p) {
@@ -632,8 +645,9 @@ bool Payout::Mitosis(int index, double t, model::Model* model, model::State* sta
   const int r = e + end.increment;
   const int ne = model->element_count();
   if (r < 0 || r >= ne) {
-    return Fail(why, end.label + ", word 6 (NGROW): " +
-                         deck::NotDeclared("element " + Num(r + 1) + " for growth", ne, "element"));
+    return Fail(why,
+                end.label + ", word 6 (NGROW): " +
+                    common::NotDeclared("element " + Num(r + 1) + " for growth", ne, "element"));
   }
   const int q = OtherEnd(*model, r, p);
   if (q < 0 || q == p) {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "seadyn/common/format.h"
-#include "seadyn/deck/record_reader.h"
+#include "seadyn/common/text.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
 #include "seadyn/physics/user_models.h"
@@ -97,7 +97,8 @@ struct Payout::End {
     for (const Link& l : chain) sum += s.unstretched_lengths[l.element];
     return sum;
   }
-  static bool Take(std::vector<SavedCodes>* saved, int node, std::array<model::Constraint, 3>* codes) {
+  static bool Take(std::vector<SavedCodes>* saved, int node,
+                   std::array<model::Constraint, 3>* codes) {
     for (auto it = saved->rbegin(); it != saved->rend(); ++it) {
       if (it->node == node) {
         *codes = it->codes;
@@ -107,53 +108,6 @@ struct Payout::End {
     }
     return false;
   }
-};
-
-/// Reads and checks the PAYO records of an SAO into payout ends (Payout::Create): every
-/// error is reported (record, word), an end with errors is left out.
-class Payout::EndReader {
- public:
-  EndReader(const model::Model& model, const deck::Sao& sao, const model::State& start,
-            const physics::UserModels* user, deck::SetupErrors* errors, Payout* result)
-      : model_(model),
-        sao_(sao),
-        start_(start),
-        user_(user),
-        errors_(*errors),
-        result_(*result),
-        nn_(model.node_count()),
-        ne_(model.element_count()),
-        element_owner_(payout_internal::U(ne_), -1),
-        node_owner_(payout_internal::U(nn_), -1) {}
-
-  /// The end of PAYO record k (into `*end`; errors reported).
-  void Read(std::size_t k, End* end);
-  /// A PAYV TFUN is a user model.
-  bool needs_user() const { return needs_user_; }
-
- private:
-  bool ReadWords();
-  void ReadTimeFunction(End* end);
-  bool CheckPayoutNodeAndElement(int p, int e);
-  void ReadGrowthReserve(int p);
-  void ReadReelInChain(int p, int e, End* end);
-  void ClaimElement(int e, int word, const char* name);
-  void ClaimNode(int n, int word, const char* name);
-
-  const model::Model& model_;
-  const deck::Sao& sao_;
-  const model::State& start_;
-  const physics::UserModels* user_;
-  deck::SetupErrors& errors_;
-  Payout& result_;
-  const int nn_, ne_;
-  std::vector<int> element_owner_;  // end index claiming each element
-  std::vector<int> node_owner_;
-  bool needs_user_ = false;
-  // The record being read.
-  const deck::PayoRecord* rec_ = nullptr;
-  std::string label_;
-  int end_index_ = 0;
 };
 
 }  // namespace seadyn::solve

@@ -15,7 +15,7 @@ namespace seadyn::solve {
 
 namespace {
 
-using deck::SolutionMethod;
+using model::SolutionMethod;
 
 /// Numbers in messages: up to 6 significant digits ("0.05", "1.23457e+06").
 std::string Real(double v) {
@@ -115,44 +115,38 @@ std::string_view ToString(SolveStatus status) {
   return "failed";
 }
 
-StaticOptions StaticOptions::FromSao(const deck::Sao& sao) {
+StaticOptions StaticOptions::FromSubanalysis(const model::Subanalysis& sub) {
   StaticOptions o;
-  o.method = sao.method;
-  if (sao.solu) {
-    const deck::SoluRecord& s = *sao.solu;
-    if (s.dmu) {
-      o.dmu = *s.dmu;
+  o.method = sub.method;
+  const model::SolutionControl& s = sub.solution;
+  // DALPHA and DBETA not given: 1.0 for the viscous relaxation methods (their integration
+  // parameter and initial pseudo-time step), 0 otherwise.
+  const double vr_default =
+      o.method == SolutionMethod::kVrs || o.method == SolutionMethod::kVrr ? 1.0 : 0.0;
+  o.dalpha = s.dalpha.value_or(vr_default);
+  o.dbeta = s.dbeta.value_or(vr_default);
+  if (s.given) {
+    if (s.numerical_damping) {
+      o.dmu = *s.numerical_damping;
       o.dmu_given = true;
     }
-    o.residual_tolerance = std::abs(s.rerr);
-    o.residual_norm = s.rerr > 0.0 ? ResidualNormForm::kRelativeToMaxTension
-                                   : ResidualNormForm::kRmsAllComponents;
-    o.displacement_tolerance = std::abs(s.derr);
-    o.displacement_norm =
-        s.derr > 0.0 ? DisplacementNormForm::kRms : DisplacementNormForm::kRelativeToIncrement;
-    o.dalpha = s.DAlpha(o.method);
-    o.dbeta = s.DBeta(o.method);
+    o.residual_tolerance = s.residual_tolerance;
+    o.residual_norm = s.residual_norm;
+    o.displacement_tolerance = s.displacement_tolerance;
+    o.displacement_norm = s.displacement_norm;
     o.search_factor = s.search_factor;
     o.parmt = s.parmt;
-    o.step_growth = s.jmpdt < 0    ? StepGrowth::kForced
-                    : s.jmpdt == 0 ? StepGrowth::kNone
-                                   : StepGrowth::kAfterGoodSteps;
-    o.good_steps_before_growth = std::max(s.jmpdt, 0);
-    o.lmiter = s.lmiter;
-    o.konvrt = s.konvrt;
+    o.step_growth = s.step_growth;
+    o.good_steps_before_growth = s.good_steps_before_growth;
+    o.lmiter = s.iteration_limit;
+    o.konvrt = s.divergence_trials;
     o.kt_update_steps = s.kt_update_steps;
     o.kt_alternating_trials = s.kt_alternating_trials;
     o.nup = std::max(s.nup, 0);
-  } else {
-    const deck::SoluRecord defaults;
-    o.dalpha = defaults.DAlpha(o.method);
-    o.dbeta = defaults.DBeta(o.method);
   }
-  if (sao.step) {
-    o.steps = std::max(sao.step->steps, 1);
-    o.startup_substeps = sao.step->startup_substeps;
-  }
-  if (sao.outp) o.print_steps = sao.outp->print_steps;
+  o.steps = std::max(sub.steps.steps, 1);
+  o.startup_substeps = sub.steps.startup_substeps;
+  o.print_steps = sub.output.print_steps;
   return o;
 }
 
@@ -266,7 +260,7 @@ class StaticRun {
         Linear(o_.method == SolutionMethod::kRfb);
         break;
       default:
-        Message(p_.label() + ": method " + std::string(deck::Keyword(o_.method)) +
+        Message(p_.label() + ": method " + std::string(model::MethodKeyword(o_.method)) +
                 " is not a static method of this solver");
         failed_ = true;
         break;
@@ -774,19 +768,14 @@ class StaticRun {
 
 }  // namespace
 
-StaticResult SolveStatic(const model::Model& model, const deck::Sao& sao,
+StaticResult SolveStatic(const model::Model& model, const model::Subanalysis& sub,
                          const StaticContext& context, model::State state) {
   Summary failure;
-  const StaticOptions options = StaticOptions::FromSao(sao);
+  const StaticOptions options = StaticOptions::FromSubanalysis(sub);
   std::string why;
-  if (!options.IsValid(&why)) {
-    failure.messages.push_back((context.label.empty()
-                                    ? std::string(deck::Keyword(sao.type)) + " subanalysis"
-                                    : context.label) +
-                               ", SOLU record: " + why);
-  }
+  if (!options.IsValid(&why)) failure.messages.push_back(sub.label + ", SOLU record: " + why);
   std::optional<ForceModel> problem = failure.messages.empty()
-                                          ? ForceModel::Create(model, sao, context, state, &failure)
+                                          ? ForceModel::Create(model, sub, context, state, &failure)
                                           : std::nullopt;
   if (!problem) {
     StaticResult r;

@@ -6,7 +6,6 @@
 #include <limits>
 #include <utility>
 
-#include "seadyn/deck/record_reader.h"
 #include "seadyn/physics/user_models.h"
 #include "seadyn/solve/force_model.h"
 #include "seadyn/solve/integrator.h"
@@ -28,20 +27,11 @@ std::string Real(double v) {
 }
 std::string Num(int n) { return std::to_string(n); }
 
-/// deck::WordError when there is somewhere to report to.
-void ReportWord(deck::Diagnostics* diags, const deck::RawRecord& record, std::string_view label,
-                int word, std::string_view name, const std::string& what) {
-  if (diags != nullptr) deck::WordError(diags, record, label, word, name, what);
-}
-
 /// Section 10.3's message of a run that stops.
 std::string NotConverging(double t, double h, const TrialNorms& norms) {
   return "DYNAMIC SOLUTION DOES NOT CONVERGE AT TIME " + Real(t) + " WITH A TIME INCREMENT OF " +
          Real(h) + " LAST TWO NORMS " + Real(norms.previous) + " " + Real(norms.last);
 }
-
-/// A node's initial velocity from an IMPA record (node index, VIB).
-using Impact = std::pair<int, Vector3d>;
 
 }  // namespace
 
@@ -57,11 +47,11 @@ std::string_view ToString(DynamicMethod method) {
   return "DIM";
 }
 
-DynamicOptions DynamicOptions::FromSao(const deck::Sao& sao) {
+DynamicOptions DynamicOptions::FromSubanalysis(const model::Subanalysis& sub) {
   DynamicOptions o;
   o.method = DynamicMethod::kDim;
-  if (sao.time) {
-    const deck::TimeRecord& t = *sao.time;
+  if (sub.time) {
+    const model::TimeControl& t = *sub.time;
     o.dt = t.dt.estimate ? 0.0 : t.dt.value;
     o.dt_scale = t.dt.estimate ? t.dt.value : 1.0;
     if (t.dtu) {
@@ -73,22 +63,27 @@ DynamicOptions DynamicOptions::FromSao(const deck::Sao& sao) {
     o.alpha = t.alpha;
     o.beta = t.beta;
     o.gamma = t.gamma;
-    o.beta_given = t.raw.Find(7) != nullptr;
+    o.beta_given = t.beta_given;
   } else {
     o.beta = 1.0 / 12.0;
   }
-  if (sao.solu) {
-    const deck::SoluRecord& s = *sao.solu;
-    o.derr = s.derr;
-    o.rerr = s.rerr;
+  const model::SolutionControl& s = sub.solution;
+  if (s.given) {
+    o.displacement_tolerance = s.displacement_tolerance;
+    o.displacement_norm = s.displacement_norm;
+    o.residual_tolerance = s.residual_tolerance;
+    o.residual_norm = s.residual_norm;
     o.dalpha = s.dalpha.value_or(0.0);
     o.dbeta = s.dbeta.value_or(0.0);
-    o.jmpdt = s.jmpdt;
-    o.lmiter = s.lmiter;
-    o.konvrt = s.konvrt;
-    if (sao.method == deck::SolutionMethod::kRfb) {
+    o.step_growth = s.step_growth;
+    o.good_steps_before_growth = s.good_steps_before_growth;
+    o.lmiter = s.iteration_limit;
+    o.konvrt = s.divergence_trials;
+    if (sub.method == model::SolutionMethod::kRfb) {
       o.method = DynamicMethod::kNewmarkRfb;
-      if (s.raw.Find(13) != nullptr && s.lmiter > 1) o.method = DynamicMethod::kNewmarkIterated;
+      if (s.iteration_limit_given && s.iteration_limit > 1) {
+        o.method = DynamicMethod::kNewmarkIterated;
+      }
     }
   }
   return o.WithMethod(o.method);
@@ -117,8 +112,15 @@ bool DynamicOptions::IsValid(std::string* why) const {
   }
   if (lmiter < 1) return fail("LMITER must be at least 1, got " + Num(lmiter));
   if (konvrt < 0) return fail("KONVRT must not be negative, got " + Num(konvrt));
-  if (!(derr != 0.0 && std::isfinite(derr))) return fail("DERR must not be 0, got " + Real(derr));
-  if (!(rerr != 0.0 && std::isfinite(rerr))) return fail("RERR must not be 0, got " + Real(rerr));
+  if (!(displacement_tolerance > 0.0 && std::isfinite(displacement_tolerance))) {
+    return fail("DERR must not be 0, got " + Real(displacement_tolerance));
+  }
+  if (!(residual_tolerance > 0.0 && std::isfinite(residual_tolerance))) {
+    return fail("RERR must not be 0, got " + Real(residual_tolerance));
+  }
+  if (good_steps_before_growth < 0) {
+    return fail("JMPDT's step count must not be negative, got " + Num(good_steps_before_growth));
+  }
   return true;
 }
 
@@ -133,7 +135,7 @@ struct Stepper::Impl : StepContext {
   double dt = 0.0, dt_limit = 0.0;
   int good_steps = 0, steps = 0;
 
-  std::size_t sao_moves = 0;  // MOVE records of the SAO itself (live ones are appended)
+  std::size_t sao_motions = 0;  // MOVE components of the SAO itself (live ones are appended)
   std::optional<Payout> payout;
   PayoutReport payout_report;
   std::vector<double> live_rates;  // StepInputs::payout_rate of the current AdvanceTo
@@ -143,15 +145,13 @@ struct Stepper::Impl : StepContext {
   const model::State* step_state = nullptr;
 
   // Create's steps.
-  void Init(const model::Model& m, const deck::Sao* s, const DynamicOptions& o,
-            const DynamicContext& context);
+  void Init(const model::Model& m, const model::Subanalysis& s, const DynamicOptions& o);
   bool CheckStart(const model::Model& m, const model::State& start, std::string* msg) const;
-  void ApplyImpacts(deck::Diagnostics* diags, std::vector<Impact>* impacts, Summary* failure);
-  void ApplyInit(deck::Diagnostics* diags, model::State* start, Summary* failure) const;
+  void ApplyImpacts();
+  void ApplyInit(model::State* start) const;
   bool CreatePayout(const model::State& start, const DynamicContext& context, Summary* failure);
   void StartPositions(model::State* start) const;
-  bool StartMass(const model::Model& before, const std::vector<Impact>& impacts,
-                 model::State* start, std::string* msg);
+  bool StartMass(const model::Model& before, bool fresh, model::State* start, std::string* msg);
   bool StartTimeStep(bool fresh, model::State* start, std::string* msg);
 
   bool Setup(const model::State& start, const DynamicContext& context, Summary* failure);
@@ -181,14 +181,15 @@ struct Stepper::Impl : StepContext {
 
 // --- Setting up -------------------------------------------------------------------------------
 
-void Stepper::Impl::Init(const model::Model& m, const deck::Sao* s, const DynamicOptions& o,
-                         const DynamicContext& context) {
+void Stepper::Impl::Init(const model::Model& m, const model::Subanalysis& s,
+                         const DynamicOptions& o) {
   model = std::make_unique<model::Model>(m);
-  sao = std::make_unique<deck::Sao>(s != nullptr ? *s : deck::Sao{});
-  sao->type = deck::SaoType::kDyn;
-  sao_moves = sao->move.size();
+  sub = s;
+  sub.type = model::SaoType::kDyn;
+  sao_motions = sub.motions.size();
   options = o;
-  label = context.label.empty() ? std::string("DYN subanalysis") : context.label;
+  label = sub.label.empty() ? std::string("DYN subanalysis") : sub.label;
+  sub.label = label;
   integrator = MakeIntegrator(o.method);
 }
 
@@ -208,33 +209,14 @@ bool Stepper::Impl::CheckStart(const model::Model& m, const model::State& start,
   return true;
 }
 
-void Stepper::Impl::ApplyImpacts(deck::Diagnostics* diags, std::vector<Impact>* impacts,
-                                 Summary* failure) {
+void Stepper::Impl::ApplyImpacts() {
   // IOPT 1 adds the body to the model; IOPT 0 only its mass.
-  const int nn = model->node_count();
-  for (std::size_t i = 0; i < sao->impa.size(); ++i) {
-    const deck::ImpaRecord& rec = sao->impa[i];
-    const std::string rl = label + ", IMPA record " + Num(static_cast<int>(i) + 1);
-    if (rec.node < 1 || rec.node > nn) {
-      const std::string what = deck::NotDeclared("node " + Num(rec.node), nn, "node");
-      ReportWord(diags, rec.raw, rl, 2, "IMPNOB", what);
-      failure->messages.push_back(rl + ", word 2 (IMPNOB): " + what);
-      continue;
-    }
-    const int body = model->FindBody(rec.body);
-    if (body < 0) {
-      const std::string what = "body " + Num(rec.body) + " is not defined (BODY)";
-      ReportWord(diags, rec.raw, rl, 3, "IMPBOB", what);
-      failure->messages.push_back(rl + ", word 3 (IMPBOB): " + what);
-      continue;
-    }
+  for (const model::Impact& impact : sub.impacts) {
     model::BodyLocation loc;
-    loc.body_index = body;
-    loc.node = model::NodeId{rec.node};
+    loc.body_index = impact.body;
+    loc.node = model::NodeId{impact.node + 1};
     loc.record_index = -1;
-    impacts->emplace_back(rec.node - 1,
-                          Vector3d(rec.velocity[0], rec.velocity[1], rec.velocity[2]));
-    if (rec.weight == deck::ImpactWeight::kNewBody) {
+    if (impact.adds_body) {
       model->body_locations.push_back(loc);
     } else {
       mass_only_bodies.push_back(loc);
@@ -242,44 +224,26 @@ void Stepper::Impl::ApplyImpacts(deck::Diagnostics* diags, std::vector<Impact>* 
   }
 }
 
-void Stepper::Impl::ApplyInit(deck::Diagnostics* diags, model::State* start,
-                              Summary* failure) const {
+void Stepper::Impl::ApplyInit(model::State* start) const {
   // INIT (7.1.5), in deck order.
   const int nn = model->node_count();
-  for (std::size_t i = 0; i < sao->init.size(); ++i) {
-    const deck::InitRecord& rec = sao->init[i];
-    const Vector3d vi(rec.velocity[0], rec.velocity[1], rec.velocity[2]);
-    if (rec.all_nodes) {
-      for (int nd = 0; nd < nn; ++nd) start->velocities.segment<3>(3 * nd) = vi;
+  for (const model::InitialVelocity& iv : sub.initial_velocities) {
+    if (iv.all_nodes) {
+      for (int nd = 0; nd < nn; ++nd) start->velocities.segment<3>(3 * nd) = iv.velocity;
       continue;
     }
-    const std::string rl = label + ", INIT record " + Num(static_cast<int>(i) + 1);
-    const int last = rec.last > 0 ? rec.last : rec.first;
-    const int inc = rec.increment > 0 ? rec.increment : 1;
-    bool bad = false;
-    for (int nd : {rec.first, last}) {
-      if (nd < 1 || nd > nn) {
-        const int word = nd == rec.first ? 5 : 6;
-        const char* name = word == 5 ? "NBEG" : "NEND";
-        const std::string what = deck::NotDeclared("node " + Num(nd), nn, "node");
-        ReportWord(diags, rec.raw, rl, word, name, what);
-        failure->messages.push_back(rl + ", word " + Num(word) + " (" + name + "): " + what);
-        bad = true;
-        break;
-      }
+    for (int nd = iv.first; nd <= iv.last; nd += iv.increment) {
+      start->velocities.segment<3>(3 * nd) = iv.velocity;
     }
-    if (bad) continue;
-    for (int nd = rec.first; nd <= last; nd += inc) start->velocities.segment<3>(3 * (nd - 1)) = vi;
   }
 }
 
 bool Stepper::Impl::CreatePayout(const model::State& start, const DynamicContext& context,
                                  Summary* failure) {
   StaticContext pc;
-  pc.diags = context.diags;
-  pc.label = label;
+  pc.setup_errors = context.setup_errors;
   pc.user_models = context.user_models;
-  payout = Payout::Create(*model, *sao, pc, start, options.payout, failure);
+  payout = Payout::Create(*model, sub, pc, start, options.payout, failure);
   if (!payout) return false;
   payout_start_l0.assign(static_cast<std::size_t>(payout->end_count()), 0.0);
   return true;
@@ -293,19 +257,20 @@ void Stepper::Impl::StartPositions(model::State* start) const {
   }
 }
 
-bool Stepper::Impl::StartMass(const model::Model& before, const std::vector<Impact>& impacts,
-                              model::State* start, std::string* msg) {
+bool Stepper::Impl::StartMass(const model::Model& before, bool fresh, model::State* start,
+                              std::string* msg) {
   std::string why_mass;
   if (!ComputeMass(*start, &why_mass)) {
     *msg = label + ": " + why_mass;
     return false;
   }
-  if (!impacts.empty()) {
+  if (fresh && !sub.impacts.empty()) {
     // The impacts conserve momentum.
     const NodalMass m0 = ComputeNodalMass(before, *start, options.mass);
-    for (const auto& [node, vib] : impacts) {
+    for (const model::Impact& impact : sub.impacts) {
+      const Vector3d& vib = impact.velocity;
       for (int j = 0; j < 3; ++j) {
-        const int c = 3 * node + j;
+        const int c = 3 * impact.node + j;
         if (!problem->dofs().is_free(c)) continue;
         const double mb = mass.diagonal[c], ma = m0.diagonal[c];
         if (mb > 0.0) start->velocities[c] = (ma * start->velocities[c] + (mb - ma) * vib[j]) / mb;
@@ -359,7 +324,7 @@ bool Stepper::Impl::StartTimeStep(bool fresh, model::State* start, std::string* 
 
 bool Stepper::Impl::Setup(const model::State& start, const DynamicContext& context,
                           Summary* failure) {
-  if (!Build(start, context.diags, context.user_models, failure)) return false;
+  if (!Build(start, context, failure)) return false;
   integrator->Prepare(*this);
   return true;
 }
@@ -442,7 +407,7 @@ bool Stepper::Impl::ReduceStep(TrialOutcome out, double h, double t0, const Tria
                              Num(steps + 1) + " WITH A TIME INCREMENT OF " + Real(h) +
                              " LAST TWO NORMS " + Real(norms.previous) + " " + Real(norms.last) +
                              " KOUNT = " + Num(norms.kount));
-  if (options.jmpdt < 0 || *reductions >= options.konvrt) {
+  if (options.step_growth == model::StepGrowth::kForced || *reductions >= options.konvrt) {
     report->status = SolveStatus::kFailed;
     report->messages.push_back(NotConverging(t0 + h, h, norms));
     return false;
@@ -545,7 +510,8 @@ void Stepper::Impl::FinishStep(double h, model::State* state, StepReport* report
   report->time = state->time;
   // Growth after JMPDT converged steps at a reduced step (never above the limit).
   if (h == dt) ++good_steps;
-  if (options.jmpdt > 0 && dt < dt_limit && good_steps >= options.jmpdt) {
+  if (options.step_growth == model::StepGrowth::kAfterGoodSteps && dt < dt_limit &&
+      good_steps >= options.good_steps_before_growth) {
     dt = std::min(2.0 * dt, dt_limit);
     good_steps = 0;
     report->messages.push_back("NEW STEP SIZE = " + Real(dt));
@@ -597,8 +563,10 @@ bool Stepper::Impl::AfterTopologyChange(model::State* state, StepReport* report)
   for (const PayoutEvent& ev : payout_report.events) {
     report->messages.push_back(ev.message);
     if (ev.old_payout_node == ev.new_payout_node) continue;
-    for (deck::MoveRecord& rec : sao->move) {
-      if (rec.node == ev.old_payout_node.number) rec.node = ev.new_payout_node.number;
+    for (model::PrescribedMotion& pm : sub.motions) {
+      if (pm.component / 3 == ev.old_payout_node.index()) {
+        pm.component = 3 * ev.new_payout_node.index() + pm.component % 3;
+      }
     }
     const int o = 3 * ev.old_payout_node.index(), nw = 3 * ev.new_payout_node.index();
     for (int j = 0; j < 3; ++j) origins[nw + j] = origins[o + j];
@@ -608,7 +576,6 @@ bool Stepper::Impl::AfterTopologyChange(model::State* state, StepReport* report)
   }
   state->move_origins = origins;
   DynamicContext ctx;
-  ctx.label = label;
   ctx.user_models = user_models;
   Summary failure;
   if (!Rebuild(*state, ctx, &failure)) {
@@ -655,7 +622,7 @@ bool Stepper::Impl::SetMovedNodes(const StepInputs& inputs, model::State* state,
     same = inputs.moved[i].node - 1 == live[i].node;
   }
   if (same) return true;
-  sao->move.resize(sao_moves);
+  sub.motions.resize(sao_motions);
   live.clear();
   for (const StepInputs::Motion& m : inputs.moved) {
     if (m.node < 1 || m.node > model->node_count()) {
@@ -663,20 +630,17 @@ bool Stepper::Impl::SetMovedNodes(const StepInputs& inputs, model::State* state,
       total->messages.push_back(label + ": moved node " + Num(m.node) + " is not defined");
       return false;
     }
-    deck::MoveRecord rec;
-    rec.node = m.node;
-    for (deck::MoveComponent& c : rec.components) {
-      c.motion = deck::MotionCode::kDisplacement;
-      c.variation = 0;
-      c.amplitude = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      model::PrescribedMotion pm;
+      pm.component = 3 * (m.node - 1) + j;
+      pm.motion = model::MotionCode::kDisplacement;
+      sub.motions.push_back(pm);
     }
-    sao->move.push_back(rec);
     Live l;
     l.node = m.node - 1;
     live.push_back(l);
   }
   DynamicContext ctx;
-  ctx.label = label;
   ctx.user_models = user_models;
   Summary failure;
   if (!Rebuild(*state, ctx, &failure)) {
@@ -728,7 +692,7 @@ Stepper::Stepper(Stepper&&) noexcept = default;
 Stepper& Stepper::operator=(Stepper&&) noexcept = default;
 Stepper::~Stepper() = default;
 
-std::optional<Stepper> Stepper::Create(const model::Model& model, const deck::Sao* sao,
+std::optional<Stepper> Stepper::Create(const model::Model& model, const model::Subanalysis& sub,
                                        const DynamicOptions& options, const DynamicContext& context,
                                        model::State* start, Summary* failure) {
   Summary local;
@@ -736,7 +700,7 @@ std::optional<Stepper> Stepper::Create(const model::Model& model, const deck::Sa
   *failure = Summary{};
   auto impl = std::make_unique<Impl>();
   Impl& s = *impl;
-  s.Init(model, sao, options, context);
+  s.Init(model, sub, options);
   auto fail = [&](const std::string& m) -> std::optional<Stepper> {
     failure->status = SolveStatus::kFailed;
     if (!m.empty()) failure->messages.push_back(m);
@@ -746,12 +710,10 @@ std::optional<Stepper> Stepper::Create(const model::Model& model, const deck::Sa
   if (!options.IsValid(&why)) return fail(s.label + ": " + why);
   if (!s.CheckStart(model, *start, &why)) return fail(why);
   const bool fresh = !context.continuation;
-  std::vector<Impact> impacts;
   if (fresh) {
     start->time = options.t0;
-    s.ApplyImpacts(context.diags, &impacts, failure);
-    s.ApplyInit(context.diags, start, failure);
-    if (!failure->messages.empty()) return fail("");
+    s.ApplyImpacts();
+    s.ApplyInit(start);
   }
   if (!s.Setup(*start, context, failure)) return fail("");
   if (!s.CreatePayout(*start, context, failure)) return fail("");
@@ -759,7 +721,7 @@ std::optional<Stepper> Stepper::Create(const model::Model& model, const deck::Sa
   // MOVE code 1 origins: the run's start positions (kept by a continuation).
   if (fresh || start->move_origins.size() != s.n) start->move_origins = start->positions;
   s.origins = start->move_origins;
-  if (!s.StartMass(model, impacts, start, &why)) return fail(why);
+  if (!s.StartMass(model, fresh, start, &why)) return fail(why);
   // Start accelerations (or the continuation's), and F_n.
   if (!fresh && start->accelerations.size() == s.n) {
     if (!s.Rebuild(*start, context, failure)) return fail("");

@@ -52,10 +52,10 @@ struct Motion {
 
 class TsssRun {
  public:
-  TsssRun(const model::Model& model, const deck::Sao& sao, const StaticContext& context,
+  TsssRun(const model::Model& model, const model::Subanalysis& sub, const StaticContext& context,
           model::State start)
-      : input_model_(model), sao_(sao), context_(context), state_(std::move(start)) {
-    label_ = context.label.empty() ? std::string("TSSS subanalysis") : context.label;
+      : input_model_(model), sub_(sub), context_(context), state_(std::move(start)) {
+    label_ = sub.label.empty() ? std::string("TSSS subanalysis") : sub.label;
   }
 
   TsssResult Run() {
@@ -82,15 +82,15 @@ class TsssRun {
   const model::Model& model() const { return own_model_ ? *own_model_ : input_model_; }
 
   bool Setup() {
-    if (sao_.type != deck::SaoType::kTsss) {
+    if (sub_.type != model::SaoType::kTsss) {
       Message(label_ + ": SolveTsss needs a TSSS subanalysis");
       return false;
     }
-    if (!sao_.time) {
+    if (!sub_.time) {
       Message(label_ + ": a TIME record is required (7.1.17)");
       return false;
     }
-    const deck::TimeRecord& tr = *sao_.time;
+    const model::TimeControl& tr = *sub_.time;
     t_ = context_.continuation ? state_.time : tr.t0;
     tmax_ = tr.tmax;
     if (!std::isfinite(t_) || !std::isfinite(tmax_) || !(tmax_ > t_)) {
@@ -99,7 +99,7 @@ class TsssRun {
       return false;
     }
     // DT ≤ 0: no stability limit to estimate from; DTOUT or a tenth of the run, times A.
-    const double dtout = sao_.outp ? sao_.outp->interval : 0.0;
+    const double dtout = sub_.output.interval;
     if (!tr.dt.estimate) {
       dt_nominal_ = tr.dt.value;
     } else {
@@ -111,23 +111,22 @@ class TsssRun {
       return false;
     }
     dt_ = dt_nominal_;
-    options_ = StaticOptions::FromSao(sao_);
-    if (sao_.method != deck::SolutionMethod::kMnr) {
+    options_ = StaticOptions::FromSubanalysis(sub_);
+    if (sub_.method != model::SolutionMethod::kMnr) {
       Message(label_ + ", SOLU record, word 2 (SOPTN): TSSS solves each step by MNR (" +
-              std::string(deck::Keyword(sao_.method)) + " is not used)");
+              std::string(model::MethodKeyword(sub_.method)) + " is not used)");
     }
-    if (!sao_.payo.empty()) own_model_ = std::make_unique<model::Model>(input_model_);
+    if (!sub_.payout_ends.empty()) own_model_ = std::make_unique<model::Model>(input_model_);
     StaticContext pctx = context_;
-    pctx.label = label_;
     pctx.start_load_factor = 0.0;
     Summary failure;
-    problem_ = ForceModel::Create(model(), sao_, pctx, state_, &failure);
+    problem_ = ForceModel::Create(model(), sub_, pctx, state_, &failure);
     if (!problem_) {
       for (std::string& m : failure.messages) Message(std::move(m));
       return false;
     }
-    if (!sao_.payo.empty()) {
-      payout_ = Payout::Create(model(), sao_, pctx, state_, PayoutOptions{}, &failure);
+    if (!sub_.payout_ends.empty()) {
+      payout_ = Payout::Create(model(), sub_, pctx, state_, PayoutOptions{}, &failure);
       if (!payout_) {
         for (std::string& m : failure.messages) Message(std::move(m));
         return false;
@@ -146,13 +145,13 @@ class TsssRun {
       std::string why;
       for (Motion& mo : moves_) {
         physics::TimeFunctionValue f;
-        if (mo.spec.motion == deck::MotionCode::kDisplacement) {
+        if (mo.spec.motion == model::MotionCode::kDisplacement) {
           if (!problem_->PrescribedFunction(PrescribedIndex(mo), t_, &f, &why)) {
             Message(why);
             return false;
           }
           mo.spec.start = mo.x - f.value * mo.spec.amplitude;
-        } else if (mo.spec.motion == deck::MotionCode::kAcceleration && t_ > tr.t0) {
+        } else if (mo.spec.motion == model::MotionCode::kAcceleration && t_ > tr.t0) {
           constexpr int kPanels = 64;  // Simpson's rule, even count
           const double h = (t_ - tr.t0) / kPanels;
           double sum = 0.0;
@@ -205,19 +204,19 @@ class TsssRun {
       physics::TimeFunctionValue f0, fm, f1;
       if (!problem_->PrescribedFunction(PrescribedIndex(mo), t1, &f1, why)) return false;
       switch (mo.spec.motion) {
-        case deck::MotionCode::kNone:
-        case deck::MotionCode::kDisplacement:
+        case model::MotionCode::kNone:
+        case model::MotionCode::kDisplacement:
           mo.x = mo.spec.start + f1.value * mo.spec.amplitude;
           break;
-        case deck::MotionCode::kVelocity:
-        case deck::MotionCode::kAcceleration: {
+        case model::MotionCode::kVelocity:
+        case model::MotionCode::kAcceleration: {
           if (!problem_->PrescribedFunction(PrescribedIndex(mo), t0, &f0, why) ||
               !problem_->PrescribedFunction(PrescribedIndex(mo), 0.5 * (t0 + t1), &fm, why)) {
             return false;
           }
           const double integral =
               mo.spec.amplitude * h / 6.0 * (f0.value + 4.0 * fm.value + f1.value);
-          if (mo.spec.motion == deck::MotionCode::kVelocity) {
+          if (mo.spec.motion == model::MotionCode::kVelocity) {
             mo.x += integral;
           } else {
             const double v0 = mo.v;
@@ -585,14 +584,13 @@ class TsssRun {
     }
     // Rebuild on the changed model (MOVE components keep their start-of-SAO values).
     StaticContext pctx = context_;
-    pctx.label = label_;
     pctx.start_load_factor = 0.0;
     Summary failure;
     backup_problem_.emplace(std::move(*problem_));
     problem_.reset();
     step_rebuilt_ = true;
     step_counts_changed_ = report.counts_changed();
-    problem_ = ForceModel::Create(*trial_model_, sao_, pctx, s, &failure);
+    problem_ = ForceModel::Create(*trial_model_, sub_, pctx, s, &failure);
     if (!problem_) {
       for (std::string& msg : failure.messages) Message(std::move(msg));
       return false;
@@ -655,9 +653,9 @@ class TsssRun {
     int reductions = 0;
     int good = 0;
     bool first = !context_.continuation;
-    const double dtout = sao_.outp ? sao_.outp->interval : 0.0;
-    const int nipr = sao_.outp ? sao_.outp->print_steps : 0;
-    const double dtrsrt = sao_.save ? sao_.save->interval : 0.0;
+    const double dtout = sub_.output.interval;
+    const int nipr = sub_.output.print_steps;
+    const double dtrsrt = sub_.save.interval;
     while (t_ < tmax_) {
       double t1 = std::min(t_ + dt_, tmax_);
       if (tmax_ - t1 < 1e-9 * dt_) t1 = tmax_;
@@ -732,7 +730,7 @@ class TsssRun {
     }
     AppendFrame(*problem_, t_, x_old_, r_, &result_.frames);
     result_.state = result_.frames.back().state;
-    if (sao_.save && sao_.save->mode != deck::SaveMode::kNone) {
+    if (sub_.save.mode != model::SaveMode::kNone) {
       if (result_.restart_points.empty() || result_.restart_points.back().time != t_) {
         result_.restart_points.push_back(result_.state);
       }
@@ -742,7 +740,7 @@ class TsssRun {
   }
 
   const model::Model& input_model_;
-  const deck::Sao& sao_;
+  const model::Subanalysis& sub_;
   const StaticContext& context_;
   model::State state_;
   std::string label_;
@@ -782,9 +780,9 @@ class TsssRun {
 
 }  // namespace
 
-TsssResult SolveTsss(const model::Model& model, const deck::Sao& sao, const StaticContext& context,
-                     model::State start) {
-  TsssRun run(model, sao, context, std::move(start));
+TsssResult SolveTsss(const model::Model& model, const model::Subanalysis& sub,
+                     const StaticContext& context, model::State start) {
+  TsssRun run(model, sub, context, std::move(start));
   return run.Run();
 }
 

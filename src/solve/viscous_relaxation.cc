@@ -15,7 +15,7 @@
 namespace seadyn::solve {
 namespace {
 
-using deck::SolutionMethod;
+using model::SolutionMethod;
 
 // Numbers in messages: up to 6 significant digits, as SolveStatic prints them ("0.001",
 // "1523.4", "1e+12").

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../deck_case.h"
+#include "../sao_shims.h"
 
 namespace seadyn::analysis {
 namespace {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../sao_shims.h"
 #include "seadyn/analysis/inventory.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"

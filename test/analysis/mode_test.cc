@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "../deck_case.h"
+#include "../sao_shims.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"
 #include "seadyn/model/builder.h"
@@ -405,8 +406,9 @@ TEST(ModeTest, Failures) {
     ASSERT_TRUE(c->built);
     EXPECT_FALSE(c->model().flags.dynamics);
     ModeContext ctx;
-    ctx.label = "MODE subanalysis 2";
-    const ModeResult r = SolveModes(c->model(), c->sao(0), ctx, c->state());
+    model::SubanalysisContext resolve;
+    resolve.label = "MODE subanalysis 2";
+    const ModeResult r = SolveModes(c->model(), c->sao(0), ctx, c->state(), resolve);
     EXPECT_EQ(Join(r.summary.messages),
               "MODE subanalysis 2: PROB JDYN = -1: NO MASS TERMS (MODE NOT ALLOWED)\n");
   }

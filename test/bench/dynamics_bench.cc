@@ -52,6 +52,7 @@
 #include <string>
 #include <vector>
 
+#include "../sao_shims.h"
 #include "../solve/orcaflex_chain_deck.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"
@@ -113,7 +114,7 @@ struct RunStats {
 std::optional<solve::Stepper> MakeStepper(const Prepared& p, const Config& cfg,
                                           seadyn::model::State* state) {
   const seadyn::deck::Sao& sao = p.deck.problems[0].saos[1];
-  solve::DynamicOptions o = solve::DynamicOptions::FromSao(sao);
+  solve::DynamicOptions o = solve::DynamicOptionsOf(sao);
   o.method = cfg.method;
   o.mass.kind = solve::MassMatrixKind::kLumpedBlock;
   if (cfg.alpha != 0.0) {
@@ -125,7 +126,7 @@ std::optional<solve::Stepper> MakeStepper(const Prepared& p, const Config& cfg,
   *state = p.equilibrium;
   solve::Summary failure;
   solve::DynamicContext ctx;
-  return solve::Stepper::Create(p.built->model, &sao, o, ctx, state, &failure);
+  return solve::CreateStepper(p.built->model, &sao, o, ctx, state, &failure);
 }
 
 /// Steps from −10 s to `t_end`. With `fairlead` > 0 (untimed accuracy pass) it records the
@@ -289,8 +290,7 @@ bool PrepareLive(const std::string& deck_path, LiveSetup* p) {
   }
   if (p->dyn == nullptr) return false;
   p->state.time = 0.0;
-  p->options =
-      solve::DynamicOptions::FromSao(*p->dyn).WithMethod(solve::DynamicMethod::kNewmarkIterated);
+  p->options = solve::DynamicOptionsOf(*p->dyn).WithMethod(solve::DynamicMethod::kNewmarkIterated);
   p->options.payout.grow_without_reserve = true;
   p->options.tmax = 1e30;
   p->ok = true;
@@ -338,9 +338,10 @@ void RunLive(const LiveSetup& p, double seconds, bool trace, LiveStats* st, doub
   seadyn::model::State state = p.state;
   solve::Summary failure;
   solve::DynamicContext ctx;
-  ctx.label = "live DYN";
+  seadyn::model::SubanalysisContext resolve;
+  resolve.label = "live DYN";
   std::optional<solve::Stepper> stepper =
-      solve::Stepper::Create(p.built->model, p.dyn, p.options, ctx, &state, &failure);
+      solve::CreateStepper(p.built->model, p.dyn, p.options, ctx, &state, &failure, resolve);
   if (!stepper) {
     st->failed = true;
     st->failure = failure.messages.empty() ? "Create failed" : failure.messages.back();

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "../sao_shims.h"
 #include "seadyn/analysis/mode.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"

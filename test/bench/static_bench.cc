@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "../sao_shims.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/run/check.h"
 #include "seadyn/solve/sparse_solver.h"
@@ -169,9 +170,9 @@ struct Kernel {
     if (!p.ok) return;
     seadyn::solve::StaticContext context;
     seadyn::solve::Summary failure;
-    problem = seadyn::solve::ForceModel::Create(p.checked.builds[0]->model,
-                                                p.checked.deck.problems[0].saos[0], context,
-                                                p.checked.builds[0]->state, &failure);
+    problem = seadyn::solve::CreateForceModel(p.checked.builds[0]->model,
+                                              p.checked.deck.problems[0].saos[0], context,
+                                              p.checked.builds[0]->state, &failure);
     if (!problem) return;
     k = problem->MakeTangentMatrix();
     solver.Analyze(k);

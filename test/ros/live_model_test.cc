@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../sao_shims.h"
 #include "seadyn/analysis/mode.h"
 #include "seadyn/run/check.h"
 #include "seadyn/solve/static_solver.h"

@@ -27,7 +27,7 @@ using deck::SaoType;
 struct Call {
   SaoType type;
   model::State start;
-  deck::Sao sao;
+  model::Subanalysis sao;          ///< the resolved SAO
   double start_load_factor = 0.0;  ///< StaticContext::start_load_factor
 };
 
@@ -40,8 +40,8 @@ struct Stub {
   bool nan_on_end = false;
 
   StaticSolver Solver() {
-    return [this](const model::Model& m, const deck::Sao& sao, const solve::StaticContext& context,
-                  model::State s) {
+    return [this](const model::Model& m, const model::Subanalysis& sao,
+                  const solve::StaticContext& context, model::State s) {
       calls.push_back({sao.type, s, sao, context.start_load_factor});
       solve::StaticResult r;
       solve::Frame f0;
@@ -55,7 +55,7 @@ struct Stub {
         }
       }
       end.tensions.setConstant(10.0 * static_cast<double>(calls.size()));
-      if (sao.outp && sao.outp->print_steps > 0) {
+      if (sao.output.print_steps > 0) {
         solve::Frame mid;
         mid.load_factor = 0.5;
         mid.state = end;
@@ -142,7 +142,8 @@ TEST(SessionTest, StateFlowsFromOneSaoToTheNext) {
   EXPECT_DOUBLE_EQ(stub.calls[0].start.positions[7], -20.0);
   EXPECT_DOUBLE_EQ(stub.calls[1].start.positions[7], -19.5);
   EXPECT_DOUBLE_EQ(stub.calls[1].start.tensions[0], 10.0);
-  EXPECT_EQ(stub.calls[1].sao.load.size(), 1U);
+  ASSERT_EQ(stub.calls[1].sao.loads.size(), 1U);  // LOAD,1,,-1,,3: its one nonzero component
+  EXPECT_EQ(stub.calls[1].sao.loads[0].component, 7);
 
   ASSERT_EQ(r->result.problems.size(), 1U);
   const ProblemResult& p = r->result.problems[0];
@@ -400,8 +401,7 @@ TEST(SessionTest, RestartAcrossRunsRebuildsTheModelFromTheStoredDeck) {
   EXPECT_EQ(stub2.calls[0].start_load_factor, 0.5);
   EXPECT_EQ(stub2.calls[1].start_load_factor, 0.0);
   EXPECT_DOUBLE_EQ(stub2.calls[0].start.positions[7], -19.5);
-  ASSERT_TRUE(stub2.calls[0].sao.outp);
-  EXPECT_EQ(stub2.calls[0].sao.outp->print_steps, 2);
+  EXPECT_EQ(stub2.calls[0].sao.output.print_steps, 2);
   EXPECT_FALSE(r->result.failed());
   fs::remove_all(old_dir);
   fs::remove_all(new_dir);
@@ -428,9 +428,7 @@ TEST(SessionTest, ContinuedSubanalysisTakesTheRestRecordsNewValues) {
                 "REST record (line 15): word 8 (DTT) is ignored: the continued DEAD subanalysis "
                 "has no time stepping"}));
   ASSERT_EQ(stub.calls.size(), 2U);
-  ASSERT_TRUE(stub.calls[1].sao.save);
-  EXPECT_EQ(stub.calls[1].sao.save->mode, deck::SaveMode::kRewind);
-  EXPECT_EQ(stub.calls[1].sao.save->raw.pos.line, 15);
+  EXPECT_EQ(stub.calls[1].sao.save.mode, deck::SaveMode::kRewind);
   // The file was rewound by problem 2: its label and its one record.
   std::string why;
   const auto file = ReadRestartFile((dir / "restart01.sdr").string(), &why);

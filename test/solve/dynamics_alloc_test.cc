@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../sao_shims.h"
 #include "dynamics_test_util.h"
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
@@ -95,16 +96,18 @@ TEST(DynamicsAlloc, SteadyStepLoopDoesNotAllocate) {
   for (DynamicMethod method : {DynamicMethod::kDim, DynamicMethod::kNewmarkRfb}) {
     SCOPED_TRACE(std::string(ToString(method)));
     model::State state = dead.state;
-    DynamicOptions o = DynamicOptions::FromSao(c->sao(1)).WithMethod(method);
+    DynamicOptions o = DynamicOptionsOf(c->sao(1)).WithMethod(method);
     if (method != DynamicMethod::kDim) {
       o.dt = 0.05;
-      o.beta = 0.25;   // RFB with the manual's β = 1/12 is only conditionally stable
-      o.derr = -1e-6;  // absolute (L): the line barely moves, a relative norm is too strict
-      o.rerr = 1e-4;
+      o.beta = 0.25;  // RFB with the manual's β = 1/12 is only conditionally stable
+      // DNORM absolute (L): the line barely moves, a relative norm is too strict.
+      o.displacement_tolerance = 1e-6;
+      o.displacement_norm = model::DisplacementNormForm::kRms;
+      o.residual_tolerance = 1e-4;
     }
     Summary failure;
     DynamicContext ctx;
-    std::optional<Stepper> st = Stepper::Create(c->model(), &c->sao(1), o, ctx, &state, &failure);
+    std::optional<Stepper> st = CreateStepper(c->model(), &c->sao(1), o, ctx, &state, &failure);
     ASSERT_TRUE(st) << Join(failure.messages);
     StepInputs inputs;
     // Node 1 oscillates in X: x = 0.2 sin(t).
@@ -158,11 +161,11 @@ TEST(DynamicsAlloc, IteratedNewmarkStepDoesNotAllocate) {
     state.tensions[e] = 1000.0;
   }
   for (int i = 1; i <= 9; ++i) state.positions[3 * i + 1] = 0.01 * std::sin(M_PI * i / 10.0);
-  const DynamicOptions o = DynamicOptions::FromSao(c->sao(0));
+  const DynamicOptions o = DynamicOptionsOf(c->sao(0));
   ASSERT_EQ(o.method, DynamicMethod::kNewmarkIterated);
   Summary failure;
   DynamicContext ctx;
-  std::optional<Stepper> st = Stepper::Create(c->model(), &c->sao(0), o, ctx, &state, &failure);
+  std::optional<Stepper> st = CreateStepper(c->model(), &c->sao(0), o, ctx, &state, &failure);
   ASSERT_TRUE(st) << Join(failure.messages);
   for (int k = 0; k < 3; ++k) st->Step(&state);
   long steady = 0;
@@ -192,12 +195,11 @@ TEST(DynamicsAlloc, SameInputsGiveTheSameNumbers) {
   std::vector<model::State> finals;
   for (int run = 0; run < 2; ++run) {
     model::State state = dead.state;
-    DynamicOptions o =
-        DynamicOptions::FromSao(c->sao(1)).WithMethod(DynamicMethod::kNewmarkIterated);
+    DynamicOptions o = DynamicOptionsOf(c->sao(1)).WithMethod(DynamicMethod::kNewmarkIterated);
     o.dt = 0.05;
     Summary failure;
     DynamicContext ctx;
-    std::optional<Stepper> st = Stepper::Create(c->model(), &c->sao(1), o, ctx, &state, &failure);
+    std::optional<Stepper> st = CreateStepper(c->model(), &c->sao(1), o, ctx, &state, &failure);
     ASSERT_TRUE(st);
     StepInputs inputs;
     inputs.moved.push_back(

@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "../sao_shims.h"
 #include "dynamics_test_util.h"
 #include "seadyn/physics/material_law.h"
 
@@ -84,14 +85,14 @@ SpringRun RunSpring(double ca1, double ea1, const std::string& dyn) {
   SpringRun out;
   auto c = Load(SpringDeck(ca1, ea1, dyn));
   if (!c->built) return out;
-  out.options = DynamicOptions::FromSao(c->sao(0));
+  out.options = DynamicOptionsOf(c->sao(0));
   model::State state = c->built->state;
   out.l0 = state.unstretched_lengths[0];
   const double y_eq = -out.l0 * (1.0 + kWeight / kEA);
   Summary failure;
   DynamicContext ctx;
   std::optional<Stepper> stepper =
-      Stepper::Create(c->model(), &c->sao(0), out.options, ctx, &state, &failure);
+      CreateStepper(c->model(), &c->sao(0), out.options, ctx, &state, &failure);
   EXPECT_TRUE(stepper.has_value()) << Join(failure.messages);
   if (!stepper) return out;
   out.m = stepper->mass().diagonal[4];
@@ -391,12 +392,12 @@ TEST(DynamicsDamping, ReidNoaaBranchTensionAtAnInstant) {
                 Period() / kStepsPerPeriod);
   auto c = Load(SpringDeck(ca1, ea1, dyn));
   ASSERT_TRUE(c->built);
-  const DynamicOptions options = DynamicOptions::FromSao(c->sao(0));
+  const DynamicOptions options = DynamicOptionsOf(c->sao(0));
   model::State state = c->built->state;
   Summary failure;
   DynamicContext ctx;
   std::optional<Stepper> stepper =
-      Stepper::Create(c->model(), &c->sao(0), options, ctx, &state, &failure);
+      CreateStepper(c->model(), &c->sao(0), options, ctx, &state, &failure);
   ASSERT_TRUE(stepper.has_value()) << Join(failure.messages);
   for (int i = 0; i < 7; ++i) ASSERT_FALSE(stepper->Step(&state).failed());
   ASSERT_EQ(state.viscous_tensions.size(), 1);
@@ -412,7 +413,7 @@ TEST(DynamicsDamping, ReidNoaaBranchTensionAtAnInstant) {
   model::State next = state;
   next.accelerations.resize(0);
   std::optional<Stepper> following =
-      Stepper::Create(c->model(), &c->sao(0), options, ctx, &next, &failure);
+      CreateStepper(c->model(), &c->sao(0), options, ctx, &next, &failure);
   ASSERT_TRUE(following.has_value()) << Join(failure.messages);
   const double m = kWeight / kGrav;
   EXPECT_NEAR(next.accelerations[4], (state.tensions[0] - kWeight) / m, 1e-9 * kGrav);
@@ -440,8 +441,8 @@ void CheckNoCompression(double ca1, double ea1) {
   ASSERT_EQ(state.unstretched_lengths[0], kL0);  // ISIGO 2: l0 as given
   Summary failure;
   DynamicContext ctx;
-  std::optional<Stepper> stepper = Stepper::Create(
-      c->model(), &c->sao(0), DynamicOptions::FromSao(c->sao(0)), ctx, &state, &failure);
+  std::optional<Stepper> stepper =
+      CreateStepper(c->model(), &c->sao(0), DynamicOptionsOf(c->sao(0)), ctx, &state, &failure);
   ASSERT_TRUE(stepper.has_value()) << Join(failure.messages);
   int taut = 0, slack = 0;
   double lowest = 0.0;
@@ -564,7 +565,7 @@ double AnchorY(double t) { return -kLineLength - kPullDown * std::min(t / kPullT
 TEST(DynamicsDamping, SbuoHeldBuoyFollowsItsMotionUntilPulledOff) {
   auto c = Load(SbuoDeck("SBUO,2,1,1,0.1\n"));
   ASSERT_TRUE(c->built);
-  const DynamicOptions options = DynamicOptions::FromSao(c->sao(0));
+  const DynamicOptions options = DynamicOptionsOf(c->sao(0));
   ASSERT_EQ(options.method, DynamicMethod::kNewmarkIterated);
   model::State state = c->built->state;
   const double l0 = state.unstretched_lengths[0];
@@ -573,7 +574,7 @@ TEST(DynamicsDamping, SbuoHeldBuoyFollowsItsMotionUntilPulledOff) {
   Summary failure;
   DynamicContext ctx;
   std::optional<Stepper> stepper =
-      Stepper::Create(c->model(), &c->sao(0), options, ctx, &state, &failure);
+      CreateStepper(c->model(), &c->sao(0), options, ctx, &state, &failure);
   ASSERT_TRUE(stepper.has_value()) << Join(failure.messages);
   const int cy = 4;  // node 2, Y
   double release_time = -1.0, t_before = 0.0, y_end = 0.0, max_y_after = -1e9;
@@ -642,9 +643,10 @@ TEST(DynamicsDamping, SbuoBadRecordsNameTheRecordAndWord) {
   Summary failure;
   DynamicContext ctx;
   deck::Diagnostics diags("t.sdn");
-  ctx.diags = &diags;
-  std::optional<Stepper> stepper = Stepper::Create(
-      c->model(), &c->sao(0), DynamicOptions::FromSao(c->sao(0)), ctx, &state, &failure);
+  model::SubanalysisContext resolve;
+  resolve.diags = &diags;
+  std::optional<Stepper> stepper = CreateStepper(
+      c->model(), &c->sao(0), DynamicOptionsOf(c->sao(0)), ctx, &state, &failure, resolve);
   EXPECT_FALSE(stepper.has_value());
   EXPECT_EQ(failure.status, SolveStatus::kFailed);
   EXPECT_EQ(

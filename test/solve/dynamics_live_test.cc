@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "../sao_shims.h"
 #include "dynamics_test_util.h"
 
 namespace seadyn::solve {
@@ -56,15 +57,16 @@ std::unique_ptr<Live> StartLive(const std::string& text) {
     ADD_FAILURE() << "no DYN";
     return live;
   }
-  DynamicOptions o =
-      DynamicOptions::FromSao(*live->dyn).WithMethod(DynamicMethod::kNewmarkIterated);
+  DynamicOptions o = DynamicOptionsOf(*live->dyn).WithMethod(DynamicMethod::kNewmarkIterated);
   o.payout.grow_without_reserve = true;
   o.tmax = 1e30;
   live->state.time = 0.0;
   Summary failure;
   DynamicContext ctx;
-  ctx.label = "live DYN";
-  live->stepper = Stepper::Create(live->c->model(), live->dyn, o, ctx, &live->state, &failure);
+  model::SubanalysisContext resolve;
+  resolve.label = "live DYN";
+  live->stepper =
+      CreateStepper(live->c->model(), live->dyn, o, ctx, &live->state, &failure, resolve);
   EXPECT_TRUE(live->stepper.has_value()) << Join(failure.messages);
   return live;
 }

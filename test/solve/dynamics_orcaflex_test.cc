@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "../sao_shims.h"
 #include "dynamics_test_util.h"
 #include "orcaflex_chain_deck.h"
 
@@ -63,7 +64,7 @@ Extremes RunChain(const ChainCase& c, double amplitude, DynamicMethod method, do
   const StaticResult dead = SolveStatic(cs->model(), cs->sao(0), sctx, cs->built->state);
   EXPECT_FALSE(dead.summary.failed()) << Join(dead.summary.messages);
   if (dead.summary.failed()) return out;
-  DynamicOptions o = DynamicOptions::FromSao(cs->sao(1));
+  DynamicOptions o = DynamicOptionsOf(cs->sao(1));
   o.mass.kind = MassMatrixKind::kLumpedBlock;
   if (var.alpha != 0.0) {
     o.alpha = var.alpha;
@@ -73,7 +74,7 @@ Extremes RunChain(const ChainCase& c, double amplitude, DynamicMethod method, do
   model::State state = dead.state;
   Summary failure;
   DynamicContext ctx;
-  std::optional<Stepper> st = Stepper::Create(cs->model(), &cs->sao(1), o, ctx, &state, &failure);
+  std::optional<Stepper> st = CreateStepper(cs->model(), &cs->sao(1), o, ctx, &state, &failure);
   EXPECT_TRUE(st) << Join(failure.messages);
   if (!st) return out;
   const int fair = (model.segments > 0 ? model.segments : c.segments) + 1;

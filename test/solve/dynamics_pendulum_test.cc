@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../sao_shims.h"
 #include "dynamics_test_util.h"
 
 namespace seadyn::solve {
@@ -49,13 +50,13 @@ double ExactPeriod() {
 double MeasurePeriod(const std::string& dyn, DynamicMethod method, double dt, int* steps) {
   auto c = Load(PendulumDeck(dyn));
   if (!c->built) return 0.0;
-  DynamicOptions options = DynamicOptions::FromSao(c->sao(0)).WithMethod(method);
+  DynamicOptions options = DynamicOptionsOf(c->sao(0)).WithMethod(method);
   if (dt > 0.0) options.dt = dt;
   model::State state = c->built->state;
   Summary failure;
   DynamicContext ctx;
   std::optional<Stepper> stepper =
-      Stepper::Create(c->model(), &c->sao(0), options, ctx, &state, &failure);
+      CreateStepper(c->model(), &c->sao(0), options, ctx, &state, &failure);
   EXPECT_TRUE(stepper.has_value()) << Join(failure.messages);
   if (!stepper) return 0.0;
   std::vector<double> t{state.time}, xs{state.positions[3]};

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../sao_shims.h"
 #include "dynamics_test_util.h"
 
 namespace seadyn::solve {
@@ -187,8 +188,8 @@ TEST(DynamicsRun, InitSetsFreeVelocities) {
   model::State s = ch.equilibrium;
   Summary failure;
   DynamicContext ctx;
-  const DynamicOptions o = DynamicOptions::FromSao(ch.c->sao(1));
-  std::optional<Stepper> st = Stepper::Create(ch.c->model(), &ch.c->sao(1), o, ctx, &s, &failure);
+  const DynamicOptions o = DynamicOptionsOf(ch.c->sao(1));
+  std::optional<Stepper> st = CreateStepper(ch.c->model(), &ch.c->sao(1), o, ctx, &s, &failure);
   ASSERT_TRUE(st) << Join(failure.messages);
   EXPECT_EQ(s.velocity(model::NodeId{1}), Eigen::Vector3d(0, 0, 0));  // fixed
   EXPECT_EQ(s.velocity(model::NodeId{2}), Eigen::Vector3d(1, 2, 0));  // Z fixed
@@ -221,8 +222,8 @@ TEST(DynamicsRun, ImpactConservesMomentum) {
   model::State s = ch.equilibrium;
   Summary failure;
   DynamicContext ctx;
-  const DynamicOptions o = DynamicOptions::FromSao(ch.c->sao(1));
-  std::optional<Stepper> st = Stepper::Create(m, &ch.c->sao(1), o, ctx, &s, &failure);
+  const DynamicOptions o = DynamicOptionsOf(ch.c->sao(1));
+  std::optional<Stepper> st = CreateStepper(m, &ch.c->sao(1), o, ctx, &s, &failure);
   ASSERT_TRUE(st) << Join(failure.messages);
   const double node_mass = 20.0 * 1.0 / 2.0 / 9.81;  // half an element of G3 = 20 N/m, l0 ≈ 1
   const double body_mass = 100.0 / 9.81;

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <string>
 
+#include "../sao_shims.h"
 #include "dynamics_test_util.h"
 
 namespace seadyn::solve {
@@ -85,14 +86,15 @@ struct Drift {
 /// compared after removing the tow point's displacement (`towed`).
 Drift RunSteady(const TowRun& r, DynamicMethod method, double dt, int steps, bool towed) {
   Drift d;
-  DynamicOptions o = DynamicOptions::FromSao(r.c->sao(3)).WithMethod(method);
+  DynamicOptions o = DynamicOptionsOf(r.c->sao(3)).WithMethod(method);
   o.dt = dt;
-  o.derr = 1e-10;
-  o.rerr = -1e-9;
+  o.displacement_tolerance = 1e-10;  // relative to the step's increment
+  o.residual_tolerance = 1e-9;       // the RMS (F)
+  o.residual_norm = model::ResidualNormForm::kRmsAllComponents;
   model::State s = r.equilibrium;
   DynamicContext ctx;
   Summary failure;
-  std::optional<Stepper> st = Stepper::Create(r.c->model(), &r.c->sao(3), o, ctx, &s, &failure);
+  std::optional<Stepper> st = CreateStepper(r.c->model(), &r.c->sao(3), o, ctx, &s, &failure);
   EXPECT_TRUE(st) << Join(failure.messages);
   if (!st) return d;
   const int nn = r.c->model().node_count();

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../sao_shims.h"
 #include "dynamics_test_util.h"
 
 namespace seadyn::solve {
@@ -50,7 +51,7 @@ StringRun RunString(const std::string& dyn, DynamicMethod method, double tmax_pe
   StringRun out;
   auto c = Load(StringDeck(dyn));
   if (!c->built) return out;
-  DynamicOptions options = DynamicOptions::FromSao(c->sao(0)).WithMethod(method);
+  DynamicOptions options = DynamicOptionsOf(c->sao(0)).WithMethod(method);
   const int n = kElements - 1;
   const double omega =
       2.0 * std::sqrt(kTension / (1.0 * kSpacing)) * std::sin(M_PI / (2.0 * (n + 1)));
@@ -68,7 +69,7 @@ StringRun RunString(const std::string& dyn, DynamicMethod method, double tmax_pe
   Summary failure;
   DynamicContext ctx;
   std::optional<Stepper> stepper =
-      Stepper::Create(c->model(), &c->sao(0), options, ctx, &state, &failure);
+      CreateStepper(c->model(), &c->sao(0), options, ctx, &state, &failure);
   EXPECT_TRUE(stepper.has_value()) << Join(failure.messages);
   if (!stepper) return out;
   const double e_eq = stepper->ElasticEnergy(eq);

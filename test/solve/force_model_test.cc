@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../deck_case.h"
+#include "../sao_shims.h"
 
 namespace seadyn::solve {
 namespace {
@@ -44,7 +45,7 @@ TEST(ForceModelTest, TangentIsTheDerivativeOfTheResidual) {
   Summary failure;
   StaticContext ctx;
   std::optional<ForceModel> p =
-      ForceModel::Create(c->model(), c->sao(0), ctx, c->built->state, &failure);
+      CreateForceModel(c->model(), c->sao(0), ctx, c->built->state, &failure);
   ASSERT_TRUE(p) << Join(failure.messages);
   const double lambda = 0.6;
   Eigen::VectorXd x = p->start_positions();
@@ -83,7 +84,7 @@ TEST(ForceModelTest, ResidualIsLoadsPlusElementForces) {
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<ForceModel> p =
-      ForceModel::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
+      CreateForceModel(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
   ASSERT_TRUE(p) << Join(failure.messages);
   Eigen::VectorXd r0, r1;
   const Eigen::VectorXd& x = p->start_positions();
@@ -115,7 +116,7 @@ TEST(ForceModelTest, LiveHoldsGravityUnlessJdli) {
   for (int i = 0; i < 3; ++i) {
     Summary failure;
     std::optional<ForceModel> p =
-        ForceModel::Create(c->model(), c->sao(i), StaticContext{}, c->built->state, &failure);
+        CreateForceModel(c->model(), c->sao(i), StaticContext{}, c->built->state, &failure);
     ASSERT_TRUE(p) << Join(failure.messages);
     EXPECT_EQ(p->FactorsAt(0.3).gravity, expected[i]) << i;
   }
@@ -130,7 +131,7 @@ TEST(ForceModelTest, TangentDampingIsNodeIsotropic) {
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<ForceModel> p =
-      ForceModel::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
+      CreateForceModel(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
   ASSERT_TRUE(p);
   SparseMatrix k = p->MakeTangentMatrix();
   TangentOptions o;
@@ -155,7 +156,7 @@ TEST(ForceModelTest, DummyTensionsStiffenTheGeometricTerm) {
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<ForceModel> p =
-      ForceModel::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
+      CreateForceModel(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
   ASSERT_TRUE(p);
   SparseMatrix k = p->MakeTangentMatrix();
   TangentOptions o;
@@ -175,7 +176,7 @@ TEST(ForceModelTest, FixFreeAndMoveDefineTheDofs) {
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<ForceModel> p =
-      ForceModel::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
+      CreateForceModel(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
   ASSERT_TRUE(p) << Join(failure.messages);
   const DofMap& d = p->dofs();
   EXPECT_EQ(d.free_components(), (std::vector<int>{4, 5, 6}));
@@ -203,9 +204,10 @@ TEST(ForceModelTest, RecordsReferringToMissingNodesAreErrors) {
   Summary failure;
   deck::Diagnostics diags("t.sdn");
   StaticContext ctx;
-  ctx.diags = &diags;
+  model::SubanalysisContext resolve;
+  resolve.diags = &diags;
   std::optional<ForceModel> p =
-      ForceModel::Create(c->model(), c->sao(0), ctx, c->built->state, &failure);
+      CreateForceModel(c->model(), c->sao(0), ctx, c->built->state, &failure, resolve);
   EXPECT_FALSE(p);
   EXPECT_EQ(failure.status, SolveStatus::kFailed);
   EXPECT_EQ(Join(failure.messages),
@@ -229,7 +231,7 @@ TEST(ForceModelTest, LimitsAtTheStartAreImposed) {
   ASSERT_TRUE(c->built);
   Summary failure;
   std::optional<ForceModel> p =
-      ForceModel::Create(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
+      CreateForceModel(c->model(), c->sao(0), StaticContext{}, c->built->state, &failure);
   ASSERT_TRUE(p) << Join(failure.messages);
   EXPECT_EQ(p->imposed_limit_count(), 2);
   EXPECT_FALSE(p->dofs().is_free(4));
@@ -276,8 +278,8 @@ const char* const kDrag =
 
 std::optional<ForceModel> Make(const Case& c, int sao, Summary* failure,
                                const model::State* start = nullptr) {
-  return ForceModel::Create(c.model(), c.sao(sao), StaticContext{},
-                            start != nullptr ? *start : c.built->state, failure);
+  return CreateForceModel(c.model(), c.sao(sao), StaticContext{},
+                          start != nullptr ? *start : c.built->state, failure);
 }
 
 TEST(ForceModelTest, MovingNodesFeelTheRelativeFlow) {

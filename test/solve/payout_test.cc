@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "../deck_case.h"
+#include "../sao_shims.h"
 #include "seadyn/solve/mass.h"
 #include "seadyn/solve/static_solver.h"
 #include "seadyn/solve/stepper.h"
@@ -62,8 +63,9 @@ std::array<Constraint, 3> Codes(const model::State& s, int node) {
 std::optional<Payout> Make(DeckCase& c, int sao, Summary* failure,
                            const PayoutOptions& options = PayoutOptions{}) {
   StaticContext ctx;
-  ctx.diags = &c.diags;
-  return Payout::Create(c.model(), c.sao(sao), ctx, c.state(), options, failure);
+  model::SubanalysisContext resolve;
+  resolve.diags = &c.diags;
+  return CreatePayout(c.model(), c.sao(sao), ctx, c.state(), options, failure, resolve);
 }
 
 double Strain(const model::Model& m, const model::State& s, int element) {
@@ -969,14 +971,13 @@ TEST(PayoutDynamicsTest, TensionIsSmoothAcrossTheMitoses) {
   StaticResult dead = SolveStatic(c->model(), c->sao(0), sctx, c->state());
   ASSERT_FALSE(dead.summary.failed()) << JoinLines(dead.summary.messages);
   model::State state = dead.state;
-  DynamicOptions options =
-      DynamicOptions::FromSao(c->sao(1)).WithMethod(DynamicMethod::kNewmarkIterated);
+  DynamicOptions options = DynamicOptionsOf(c->sao(1)).WithMethod(DynamicMethod::kNewmarkIterated);
   options.dalpha = 0.2;  // light mass-proportional damping of the start transient
   if (std::getenv("PAYOUT_DT") != nullptr) options.dt = std::atof(std::getenv("PAYOUT_DT"));
   DynamicContext dctx;
   Summary failure;
   std::optional<Stepper> stepper =
-      Stepper::Create(c->model(), &c->sao(1), options, dctx, &state, &failure);
+      CreateStepper(c->model(), &c->sao(1), options, dctx, &state, &failure);
   ASSERT_TRUE(stepper) << JoinLines(failure.messages);
   const double dt = 0.01;
   std::vector<double> bottom;  // element 1
@@ -1060,13 +1061,13 @@ TEST(PayoutDynamicsTest, PaidOutLengthIsRateTimesTime) {
   for (DynamicMethod method : {DynamicMethod::kDim, DynamicMethod::kNewmarkIterated}) {
     SCOPED_TRACE(std::string(ToString(method)));
     model::State state = dead.state;
-    DynamicOptions options = DynamicOptions::FromSao(c->sao(1)).WithMethod(method);
+    DynamicOptions options = DynamicOptionsOf(c->sao(1)).WithMethod(method);
     options.dalpha = 0.2;
-    options.jmpdt = 0;  // no step growth: the steps stay on the 0.01 s grid
+    options.step_growth = model::StepGrowth::kNone;  // the steps stay on the 0.01 s grid
     DynamicContext dctx;
     Summary failure;
     std::optional<Stepper> stepper =
-        Stepper::Create(c->model(), &c->sao(1), options, dctx, &state, &failure);
+        CreateStepper(c->model(), &c->sao(1), options, dctx, &state, &failure);
     ASSERT_TRUE(stepper) << JoinLines(failure.messages);
     for (double t : {4.0, 6.5, 20.0, 30.0}) {
       const StepReport r = stepper->AdvanceTo(t, StepInputs{}, &state);

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "../sao_shims.h"
 #include "dynamics_test_util.h"
 
 namespace seadyn::solve {
@@ -110,10 +111,10 @@ SeabedRun RunDyn(const std::string& deck, bool dead, double c) {
     state = r.state;
     sao = 1;
   }
-  const DynamicOptions o = DynamicOptions::FromSao(cs->sao(sao));
+  const DynamicOptions o = DynamicOptionsOf(cs->sao(sao));
   Summary failure;
   DynamicContext ctx;
-  std::optional<Stepper> st = Stepper::Create(cs->model(), &cs->sao(sao), o, ctx, &state, &failure);
+  std::optional<Stepper> st = CreateStepper(cs->model(), &cs->sao(sao), o, ctx, &state, &failure);
   EXPECT_TRUE(st) << Join(failure.messages);
   if (!st) return out;
   auto sample = [&] {

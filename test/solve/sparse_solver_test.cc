@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "../sao_shims.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"
 #include "seadyn/model/builder.h"

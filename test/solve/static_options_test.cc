@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../deck_case.h"
+#include "../sao_shims.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"
 #include "seadyn/model/builder.h"
@@ -185,7 +186,7 @@ TEST(StaticOptionsCurrent, LiveVariationCodeScalesTheFluidLoadsNotTheVelocity) {
   for (int i = 0; i < 5; ++i) {
     Summary failure;
     std::optional<ForceModel> p =
-        ForceModel::Create(c->built->model, c->sao(i + 1), ctx, dead.state, &failure);
+        CreateForceModel(c->built->model, c->sao(i + 1), ctx, dead.state, &failure);
     ASSERT_TRUE(p) << Join(failure.messages);
     std::string why;
     ASSERT_TRUE(p->Residual(p->FactorsAt(lambda[i]), x, &r[i], &why)) << why;
@@ -200,7 +201,7 @@ TEST(StaticOptionsCurrent, LiveVariationCodeScalesTheFluidLoadsNotTheVelocity) {
   // −1 at λ = 1: no drag (the LIVE without a CURR record).
   Summary failure;
   std::optional<ForceModel> removed =
-      ForceModel::Create(c->built->model, c->sao(1), ctx, dead.state, &failure);
+      CreateForceModel(c->built->model, c->sao(1), ctx, dead.state, &failure);
   ASSERT_TRUE(removed);
   Eigen::VectorXd r_end(x.size());
   ASSERT_TRUE(removed->Residual(removed->FactorsAt(1.0), x, &r_end));
@@ -237,7 +238,7 @@ TEST(StaticOptionsLoads, LvarMinusOneRemovesALoadSetAndJdliRampsGravity) {
     StaticContext ctx;
     Summary failure;
     std::optional<ForceModel> p =
-        ForceModel::Create(f->built->model, f->sao(i), ctx, f->built->state, &failure);
+        CreateForceModel(f->built->model, f->sao(i), ctx, f->built->state, &failure);
     ASSERT_TRUE(p) << Join(failure.messages);
     const LoadFactors lf = p->FactorsAt(0.25);
     gravity.push_back(lf.gravity);
@@ -267,7 +268,7 @@ TEST(StaticOptionsDecoding, SignsOfRerrDerrAndJmpdtBecomeNamedForms) {
   solu.derr = -0.02;
   solu.jmpdt = -1;
   sao.solu = solu;
-  StaticOptions o = StaticOptions::FromSao(sao);
+  StaticOptions o = StaticOptionsOf(sao);
   EXPECT_EQ(o.residual_tolerance, 0.01);
   EXPECT_EQ(o.residual_norm, ResidualNormForm::kRmsAllComponents);
   EXPECT_EQ(o.displacement_tolerance, 0.02);
@@ -276,13 +277,13 @@ TEST(StaticOptionsDecoding, SignsOfRerrDerrAndJmpdtBecomeNamedForms) {
   sao.solu->rerr = 0.001;
   sao.solu->derr = 0.003;
   sao.solu->jmpdt = 4;
-  o = StaticOptions::FromSao(sao);
+  o = StaticOptionsOf(sao);
   EXPECT_EQ(o.residual_norm, ResidualNormForm::kRelativeToMaxTension);
   EXPECT_EQ(o.displacement_norm, DisplacementNormForm::kRms);
   EXPECT_EQ(o.step_growth, StepGrowth::kAfterGoodSteps);
   EXPECT_EQ(o.good_steps_before_growth, 4);
   sao.solu->jmpdt = 0;
-  EXPECT_EQ(StaticOptions::FromSao(sao).step_growth, StepGrowth::kNone);
+  EXPECT_EQ(StaticOptionsOf(sao).step_growth, StepGrowth::kNone);
 }
 
 TEST(StaticOptionsDecoding, IsValidNamesTheWord) {

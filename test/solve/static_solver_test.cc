@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../deck_case.h"
+#include "../sao_shims.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"
 #include "seadyn/model/builder.h"
@@ -632,7 +633,7 @@ TEST(StaticSolverTest, UnsupportedRecordFailsClearly) {
   const StaticResult r = RunAll(*c)[0];
   EXPECT_EQ(r.summary.status, SolveStatus::kFailed);
   EXPECT_EQ(Join(r.summary.messages),
-            "LIVE subanalysis, SURF record: surface current loads are not supported yet\n");
+            "SURF record (line 14): surface currents are not supported yet\n");
 }
 
 // ---------------------------------------------------------------------------------------------

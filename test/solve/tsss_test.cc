@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../deck_case.h"
+#include "../sao_shims.h"
 #include "seadyn/solve/static_solver.h"
 
 namespace seadyn::solve {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../sao_shims.h"
 #include "reference/discrete_chain.h"
 #include "reference/vertical_line.h"
 #include "seadyn/deck/diagnostics.h"
@@ -33,11 +34,12 @@ class VrRun {
     model::State state = build_->state;
     for (const deck::Sao& sao : deck_.problems[0].saos) {
       StaticContext context;
-      context.diags = &diags_;
+      model::SubanalysisContext resolve;
+      resolve.diags = &diags_;
       if (sao.method == deck::SolutionMethod::kVrr || sao.method == deck::SolutionMethod::kVrs) {
         Summary failure;
         std::optional<ForceModel> problem =
-            ForceModel::Create(build_->model, sao, context, state, &failure);
+            CreateForceModel(build_->model, sao, context, state, &failure, resolve);
         if (!problem) {
           StaticResult r;
           r.summary = failure;
@@ -45,9 +47,9 @@ class VrRun {
           break;
         }
         trace_ = VrTrace{};
-        results_.push_back(SolveViscousRelaxation(*problem, StaticOptions::FromSao(sao), &trace_));
+        results_.push_back(SolveViscousRelaxation(*problem, StaticOptionsOf(sao), &trace_));
       } else {
-        results_.push_back(SolveStatic(build_->model, sao, context, state));
+        results_.push_back(SolveStatic(build_->model, sao, context, state, resolve));
       }
       state = results_.back().state;
       if (results_.back().summary.failed()) break;

@@ -24,6 +24,7 @@
 #include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
+#include "seadyn/model/subanalysis.h"
 #include "seadyn/solve/force_model.h"
 #include "seadyn/solve/static_solver.h"
 #include "seadyn/solve/summary.h"
@@ -103,8 +104,8 @@ struct AnalysisOutput {
 };
 
 /// The static solver DEAD and LIVE call (solve::SolveStatic; tests pass a stub).
-using StaticSolver = std::function<solve::StaticResult(const model::Model&, const deck::Sao&,
-                                                       const solve::StaticContext&, model::State)>;
+using StaticSolver = std::function<solve::StaticResult(
+    const model::Model&, const model::Subanalysis&, const solve::StaticContext&, model::State)>;
 
 /// Receives the progress of a time-domain analysis (DYN, TSSS) in simulated time T.
 class ProgressObserver {
@@ -170,8 +171,8 @@ class Analysis {
   virtual ~Analysis() = default;
   virtual deck::SaoType type() const = 0;
   /// What this version cannot run of input.sao (and the problem's records) yet, one message
-  /// each ("SURF record (line 31): surface currents are not supported yet");
-  /// empty when Run can go. MODE and CHEK name theirs from Run.
+  /// each ("SURF record (line 31): surface currents are not supported yet"; the
+  /// model::UnsupportedRecords of the builder); empty when Run can go.
   virtual std::vector<std::string> Unsupported(const AnalysisInput& input) const;
   /// Runs the SAO from input.start. Failures (Unsupported's messages, numerical failure, input
   /// errors) are a failed summary with its messages; does not throw for them.

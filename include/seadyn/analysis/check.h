@@ -52,9 +52,9 @@
 
 #include "seadyn/analysis/inventory.h"
 #include "seadyn/deck/diagnostics.h"
-#include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
+#include "seadyn/model/subanalysis.h"
 #include "seadyn/solve/summary.h"
 
 namespace seadyn::analysis {
@@ -63,13 +63,11 @@ namespace seadyn::analysis {
 struct CheckContext {
   /// Where the (S) messages also go, as warnings at each request's record; may be null.
   deck::Diagnostics* diags = nullptr;
-  /// Names the SAO in messages: "CHEK subanalysis" when empty.
-  std::string label;
   /// The type of the SAO before this CHEK in the problem (nullopt: none). FREQ (and a CONF
   /// record) gets the message that FREQ is not supported yet; the present state is checked.
-  std::optional<deck::SaoType> previous;
+  std::optional<model::SaoType> previous;
   /// The anchor bottom factors (JCODE); see inventory.h for the defaults and their sources.
-  /// The SAO's BFAC records (deck::Sao::bottom_factors, our extension) are applied over these:
+  /// The SAO's BFAC records (model::ComponentChecks::bottom_factors, our extension) apply over:
   /// those for all three inventory types first, then those for one type, each in deck order.
   BottomFactors bottom_factors = DefaultBottomFactors();
   /// The inventory; null: StandardInventory(). Must outlive the call.
@@ -78,13 +76,13 @@ struct CheckContext {
 
 /// One request's outcome. Forces in the problem's units (F), lengths L.
 struct ComponentCheck {
-  deck::CheckKind kind = deck::CheckKind::kAnchor;
-  int id = 0;                              ///< NELD: node (ANCH, BUOY) or element (LINE)
-  int code = 0;                            ///< ICODE as a component code (|ICODE| for anchors)
-  std::string component;                   ///< ComponentName(), e.g. "NAVY STD STOCKLESS"
-  bool vertical_load = false;              ///< ANCH with ICODE < 0
-  std::optional<deck::BottomType> bottom;  ///< JCODE (anchors)
-  double bottom_factor = 1.0;              ///< applied to the inventory holding power (1 otherwise)
+  model::CheckKind kind = model::CheckKind::kAnchor;
+  int id = 0;                               ///< NELD: node (ANCH, BUOY) or element (LINE)
+  int code = 0;                             ///< ICODE as a component code (|ICODE| for anchors)
+  std::string component;                    ///< ComponentName(), e.g. "NAVY STD STOCKLESS"
+  bool vertical_load = false;               ///< ANCH with ICODE < 0
+  std::optional<model::BottomType> bottom;  ///< JCODE (anchors)
+  double bottom_factor = 1.0;  ///< applied to the inventory holding power (1 otherwise)
   /// Where bottom_factor came from (BottomFactors::source), for an inventory anchor; empty
   /// otherwise. E.g. "CHEK subanalysis, BFAC record 1 (line 14)".
   std::string bottom_factor_source;
@@ -122,13 +120,13 @@ struct CheckResult {
   std::string inventory_listing;
 };
 
-/// Runs the requests of `sao` (a CHEK SAO) on `state`. Never throws; a state whose sizes do
-/// not match the model gives a failed Summary.
-CheckResult RunChecks(const model::Model& model, const deck::Sao& sao, const CheckContext& context,
-                      const model::State& state);
+/// Runs the requests of the CHEK subanalysis `sub` on `state`. Never throws; a state whose
+/// sizes do not match the model gives a failed Summary.
+CheckResult RunChecks(const model::Model& model, const model::Subanalysis& sub,
+                      const CheckContext& context, const model::State& state);
 
 /// "ANCH", "BUOY", "LINE" (results.json's "kind").
-std::string_view KindKeyword(deck::CheckKind kind);
+std::string_view KindKeyword(model::CheckKind kind);
 
 /// The readable table of the report: the title line "COMPONENT ADEQUACY CHECK", a heading
 /// line with the columns TYPE, ID, COMPONENT, CMPID, LINES, DEMAND, CAPACITY, SAFAC, RATIO and

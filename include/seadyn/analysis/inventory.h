@@ -18,7 +18,7 @@
 #include <string_view>
 #include <vector>
 
-#include "seadyn/deck/sao_records.h"
+#include "seadyn/model/subanalysis.h"
 
 namespace seadyn::analysis {
 
@@ -32,7 +32,7 @@ struct AnchorInventoryEntry {
 
 /// The anchors of one type (ICODE 1, 2 or 3 of an ANCH request).
 struct AnchorInventoryTable {
-  deck::AnchorType type = deck::AnchorType::kNavyStockless;
+  model::AnchorType type = model::AnchorType::kNavyStockless;
   std::string name;  ///< appendix D's "ANCHOR TYPE = ..." text, e.g. "NAVY STD STOCKLESS"
   std::vector<AnchorInventoryEntry> entries;
 };
@@ -87,9 +87,9 @@ inline constexpr double kComponentIdTolerance = 1e-3;
 /// Look-ups by identifier (inventory units); nullptr when the inventory has no such entry.
 /// Anchors: types 1-3 only (4-6 have no inventory). Buoys: the first match in appendix D's
 /// order (two buoys have O.D. 10.5 ft; the first, 6.5 ft high, is the one found).
-const AnchorInventoryEntry* FindAnchor(const Inventory& inventory, deck::AnchorType type,
+const AnchorInventoryEntry* FindAnchor(const Inventory& inventory, model::AnchorType type,
                                        double weight);
-const AnchorInventoryTable* FindAnchorTable(const Inventory& inventory, deck::AnchorType type);
+const AnchorInventoryTable* FindAnchorTable(const Inventory& inventory, model::AnchorType type);
 const ChainInventoryEntry* FindChain(const Inventory& inventory, double size);
 const HawserInventoryEntry* FindHawser(const Inventory& inventory, double size);
 const BuoyInventoryEntry* FindBuoy(const Inventory& inventory, double outside_diameter);
@@ -103,7 +103,7 @@ int CountBuoys(const Inventory& inventory, double outside_diameter);
 /// bottom of JCODE, per anchor type (ICODE 1-3) and bottom code (1-5): factor[type - 1]
 /// [code - 1], with where each factor came from (source[type - 1][code - 1]). nullopt: not
 /// known; a request that needs it is skipped with a message naming the code (give CAPY, or
-/// the factor on a CHEK BFAC record, deck::BottomFactorRecord).
+/// the factor on a CHEK BFAC record, model::BottomFactorRequest).
 ///
 /// The manual does not print these factors; it cites NAVFAC DM-26 (Harbor and coastal
 /// facilities, July 1968; manual reference 17) and the NCEL handbooks. What the default
@@ -143,12 +143,12 @@ struct BottomFactors {
 
   /// The factor for an anchor type with inventory (1-3) and a bottom code; nullopt when not
   /// known or `type` has no inventory.
-  std::optional<double> Get(deck::AnchorType type, deck::BottomType bottom) const;
+  std::optional<double> Get(model::AnchorType type, model::BottomType bottom) const;
   /// Where Get's factor came from; "" when not known or `type` has no inventory.
-  std::string_view Source(deck::AnchorType type, deck::BottomType bottom) const;
+  std::string_view Source(model::AnchorType type, model::BottomType bottom) const;
   /// Sets one factor (>= 0; 0 is a bottom that holds nothing) and its source. Types without
   /// inventory (4-6) are ignored.
-  void Set(deck::AnchorType type, deck::BottomType bottom, double value,
+  void Set(model::AnchorType type, model::BottomType bottom, double value,
            std::string_view source = kCallerSource);
 
   /// The source of the default code-1 factors.
@@ -163,14 +163,14 @@ BottomFactors DefaultBottomFactors();
 
 /// "COMPACTED SAND", "STIFF DENSE CLAY", "STICKY CLAY OF MEDIUM DENSITY", "SOFT MUD, LOOSE
 /// COARSE SAND, GRAVEL", "HARD BOTTOM (ROCK, SHALE, BOULDERS)".
-std::string_view BottomName(deck::BottomType bottom);
+std::string_view BottomName(model::BottomType bottom);
 
 /// The component names (7.4.2 note 6) in upper case: "NAVY STD STOCKLESS", "NAVSHIPS
 /// LIGHTWEIGHT", "NAVFAC STATO", "IMBEDMENT", "STOCK (ADMIRALTY)", "MUSHROOM"; "BAR RISER
 /// CHAIN", "SPHERICAL OR OTHER"; "CHAIN", "2-IN-1 NYLON", "2-IN-1 POWER BRAID", "2-IN-1
 /// STABLE BRAID", "BLUE STREAK", "OTHER LINE".
-std::string_view ComponentName(deck::AnchorType type);
-std::string_view ComponentName(deck::BuoyType type);
-std::string_view ComponentName(deck::LineType type);
+std::string_view ComponentName(model::AnchorType type);
+std::string_view ComponentName(model::BuoyType type);
+std::string_view ComponentName(model::LineType type);
 
 }  // namespace seadyn::analysis

@@ -53,10 +53,9 @@
 #include <string>
 #include <vector>
 
-#include "seadyn/deck/diagnostics.h"
-#include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
+#include "seadyn/model/subanalysis.h"
 #include "seadyn/physics/user_models.h"
 #include "seadyn/solve/mass.h"
 #include "seadyn/solve/summary.h"
@@ -81,10 +80,8 @@ enum class ModeSolver {
 
 /// What the session (or the node) passes to MODE besides the model, the SAO and the state.
 struct ModeContext {
-  /// Input-consistency errors of the SAO's FIX/FREE/MOVE records (as deck errors); may be null.
-  deck::Diagnostics* diags = nullptr;
-  /// Names the SAO in messages: "MODE subanalysis" when empty.
-  std::string label;
+  /// Where the setup errors no record names go besides the failed Summary (may be empty).
+  solve::SetupErrorSink setup_errors;
   /// The problem's user models (null: the model's own). Not used by the tangent at present.
   const physics::UserModels* user_models = nullptr;
   /// Number of modes wanted, the lowest ones; 0: the MSOL reading (file comment). Clamped to
@@ -126,14 +123,14 @@ struct ModeResult {
   /// modes.size())), and whether they go to the mode-shape file too (MODEI2 < 0).
   int print_count = 0;
   bool write_file = false;
-  deck::ModeOrder order = deck::ModeOrder::kIncreasingFrequency;
+  model::ModeOrder order = model::ModeOrder::kIncreasingFrequency;
 };
 
-/// Runs MODE `sao` (type kMode; its FIX, FREE, MOVE, MSOL records) about `state`. Never
-/// throws; failures are in the Summary (file comment). `model` and `sao` need not outlive the
-/// call.
-ModeResult SolveModes(const model::Model& model, const deck::Sao& sao, const ModeContext& context,
-                      const model::State& state);
+/// Runs the MODE subanalysis `sub` (type kMode; its FIX, FREE, MOVE and MSOL requests) about
+/// `state`. Never throws; failures are in the Summary (file comment). `model` and `sub` need
+/// not outlive the call.
+ModeResult SolveModes(const model::Model& model, const model::Subanalysis& sub,
+                      const ModeContext& context, const model::State& state);
 
 /// The report text of a MODE result: a table (mode, ω, frequency, period, modal mass) of every
 /// mode, then the shapes of the first print_count modes (node, X, Y, Z per node, deck node

@@ -107,4 +107,44 @@ enum class MotionCode {
 /// the number of a TFUN time function and 0 holds the factor at 1.
 enum class Ramp { kDown = -1, kHold = 0, kUp = 1 };
 
+/// SAVE word 2 (IRST) decoded (7.1.12).
+enum class SaveMode {
+  kNone,    ///< 0: do not save
+  kRewind,  ///< -n: rewind the file and save every n-th output record
+  kExtend,  ///< n: extend the present file and save every n-th output record
+};
+
+/// MSOL word 2 (MODEI1), section 7.2.1.
+enum class ModeOrder { kIncreasingFrequency = 0, kAsCalculated = 1 };
+
+// Component checks (section 7.4)
+
+/// Component codes (7.4.2 note 6) and bottom codes (note 7).
+enum class AnchorType {
+  kNavyStockless = 1,  ///< Navy standard stockless with stabilizers
+  kNavshipsLightweight = 2,
+  kNavfacStato = 3,
+  kImbedment = 4,  ///< no inventory
+  kStock = 5,      ///< Stock (Admiralty), no inventory
+  kMushroom = 6,   ///< no inventory
+};
+enum class BuoyType { kBarRiserChain = 1, kSpherical = 2 /* or other, no inventory */ };
+enum class LineType {
+  kChain = 0,
+  kNylon2in1 = 1,    ///< Samson 2-in-1 braided nylon
+  kPowerBraid = 2,   ///< Samson 2-in-1 power braid
+  kStableBraid = 3,  ///< Samson 2-in-1 stable braid
+  kBlueStreak = 4,   ///< Samson Blue Streak
+  kOther = 5,        ///< no inventory
+};
+enum class BottomType {
+  kCompactedSand = 1,
+  kStiffDenseClay = 2,
+  kStickyClay = 3,  ///< sticky clay of medium density (cohesive)
+  kSoftMud = 4,     ///< soft mud, loose coarse sand, gravel
+  kHardBottom = 5,  ///< rock, shale, boulders
+};
+/// CTYPE, word 1 of a CHEK request.
+enum class CheckKind { kAnchor, kBuoy, kLine };
+
 }  // namespace seadyn::common

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "seadyn/common/text.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/tokenizer.h"
 
@@ -84,9 +85,7 @@ SourcePos WordPos(const RawRecord& record, int word);
 void WordError(Diagnostics* diags, const RawRecord& record, std::string_view label, int word,
                std::string_view name, const std::string& what);
 
-/// "<what> is not defined (PROB declares <count> <noun>s)", the noun singular for a count of 1:
-/// NotDeclared("node 12", 10, "node") is "node 12 is not defined (PROB declares 10 nodes)".
-std::string NotDeclared(const std::string& what, int count, std::string_view noun);
+using common::NotDeclared;
 
 /// The errors found when a subanalysis is set up against its model (a LOAD node that does not
 /// exist, a TFUN that is not defined, ...): each goes to the Diagnostics (may be null) at the

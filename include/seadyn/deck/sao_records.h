@@ -196,12 +196,7 @@ struct PayoRecord {
   int time_function = 0;        ///< NPOVRY, word 9: 0 constant rate, n > 0 TFUN n
 };
 
-/// SAVE word 2 (IRST) decoded.
-enum class SaveMode {
-  kNone,    ///< 0: do not save
-  kRewind,  ///< -n: rewind the file and save every n-th output record
-  kExtend,  ///< n: extend the present file and save every n-th output record
-};
+using common::SaveMode;
 /// SAVE (7.1.12): restart file save intervals.
 struct SaveRecord {
   RawRecord raw;
@@ -299,8 +294,7 @@ struct TimeRecord {
 // ---------------------------------------------------------------------------------------------
 // MODE (section 7.2)
 
-/// MSOL word 2 (MODEI1).
-enum class ModeOrder { kIncreasingFrequency = 0, kAsCalculated = 1 };
+using common::ModeOrder;
 /// MSOL (7.2.1): mode solution format.
 struct MsolRecord {
   RawRecord raw;
@@ -416,33 +410,11 @@ struct ConfRecord {
   int heading_set = 1;  ///< word 2: wave heading set number of the previous FREQ (default 1)
 };
 
-/// Component codes (7.4.2 note 6) and bottom codes (note 7).
-enum class AnchorType {
-  kNavyStockless = 1,  ///< Navy standard stockless with stabilizers
-  kNavshipsLightweight = 2,
-  kNavfacStato = 3,
-  kImbedment = 4,  ///< no inventory
-  kStock = 5,      ///< Stock (Admiralty), no inventory
-  kMushroom = 6,   ///< no inventory
-};
-enum class BuoyType { kBarRiserChain = 1, kSpherical = 2 /* or other, no inventory */ };
-enum class LineType {
-  kChain = 0,
-  kNylon2in1 = 1,    ///< Samson 2-in-1 braided nylon
-  kPowerBraid = 2,   ///< Samson 2-in-1 power braid
-  kStableBraid = 3,  ///< Samson 2-in-1 stable braid
-  kBlueStreak = 4,   ///< Samson Blue Streak
-  kOther = 5,        ///< no inventory
-};
-enum class BottomType {
-  kCompactedSand = 1,
-  kStiffDenseClay = 2,
-  kStickyClay = 3,  ///< sticky clay of medium density (cohesive)
-  kSoftMud = 4,     ///< soft mud, loose coarse sand, gravel
-  kHardBottom = 5,  ///< rock, shale, boulders
-};
-/// CTYPE, word 1 of a CHEK request.
-enum class CheckKind { kAnchor, kBuoy, kLine };
+using common::AnchorType;
+using common::BottomType;
+using common::BuoyType;
+using common::CheckKind;
+using common::LineType;
 /// An ANCH, BUOY or LINE request (7.4.2).
 struct CheckRequest {
   RawRecord raw;

@@ -13,9 +13,9 @@
 #include <optional>
 #include <vector>
 
-#include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
+#include "seadyn/model/subanalysis.h"
 #include "seadyn/solve/static_solver.h"  // Frame
 #include "seadyn/solve/stepper.h"
 #include "seadyn/solve/summary.h"
@@ -40,14 +40,14 @@ struct DynamicResult {
   DynamicMethod method = DynamicMethod::kDim;
 };
 
-/// Runs the DYN subanalysis `sao` from `start` (a fresh run: T from TIME word 4, INIT and IMPA
+/// Runs the DYN subanalysis `sub` from `start` (a fresh run: T from TIME word 4, INIT and IMPA
 /// applied; a continuation: see DynamicContext::continuation). Never throws or aborts.
-DynamicResult SolveDynamic(const model::Model& model, const deck::Sao& sao,
+DynamicResult SolveDynamic(const model::Model& model, const model::Subanalysis& sub,
                            const DynamicContext& context, model::State start);
 
-/// As SolveDynamic with explicit options (the SAO's records still give the loads, motion and
-/// output words); for tests and benchmarks that pick kNewmarkIterated or a step.
-DynamicResult SolveDynamic(const model::Model& model, const deck::Sao& sao,
+/// As SolveDynamic with explicit options (the subanalysis still gives the loads, motion and
+/// output requests); for tests and benchmarks that pick kNewmarkIterated or a step.
+DynamicResult SolveDynamic(const model::Model& model, const model::Subanalysis& sub,
                            const DynamicOptions& options, const DynamicContext& context,
                            model::State start);
 

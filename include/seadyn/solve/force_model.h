@@ -25,10 +25,9 @@
 #include <string>
 #include <vector>
 
-#include "seadyn/deck/diagnostics.h"
-#include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
+#include "seadyn/model/subanalysis.h"
 #include "seadyn/physics/drag.h"
 #include "seadyn/physics/material_law.h"
 #include "seadyn/physics/time_function.h"
@@ -39,23 +38,15 @@ class UserModels;
 class UserModelEvaluator;
 }  // namespace seadyn::physics
 
-namespace seadyn::deck {
-class SetupErrors;
-}  // namespace seadyn::deck
-
 namespace seadyn::solve {
 
 /// Column-major sparse matrix with int indices (the type every static solver uses).
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
-/// What the session passes to a static subanalysis besides the model, the SAO and the state.
+/// What a solver needs besides the model, the resolved subanalysis and the start State.
 struct StaticContext {
-  /// Where input-consistency errors of the SAO against the model go (a LOAD node that does
-  /// not exist, a MOVE of a slave node, ...), as deck errors at the record's word; may be null.
-  /// The same messages are in the failed Summary.
-  deck::Diagnostics* diags = nullptr;
-  /// Names the SAO in those messages: "DEAD subanalysis" when empty (from the SAO type).
-  std::string label;
+  /// Where the setup errors no record names go besides the failed Summary (may be empty).
+  SetupErrorSink setup_errors;
   /// The problem's user models (DRAG, CURU expressions), needed when a component calls a user
   /// drag model or the CURR flow field is a user field; null: the model's own
   /// (model::Model::user_models). Must outlive the problem.
@@ -138,11 +129,11 @@ struct LoadFactors {
 /// when MVC is 0); the caller sets the component's position in x (and its velocity) itself.
 struct PrescribedComponent {
   int component = 0;  ///< 3·(node index) + direction (0 X, 1 Y, 2 Z)
-  deck::MotionCode motion = deck::MotionCode::kDisplacement;  ///< MC
-  double amplitude = 0.0;                                     ///< AMP (L, L/T or L/T²)
+  model::MotionCode motion = model::MotionCode::kDisplacement;  ///< MC
+  double amplitude = 0.0;                                       ///< AMP (L, L/T or L/T²)
   /// MVC as written: static SAOs 0 hold, 1 ramp; DYN/TSSS 0 hold at 1, n > 0 TFUN n.
   int variation = 0;
-  deck::Ramp ramp = deck::Ramp::kHold;  ///< static SAOs: the ramp of MVC
+  model::Ramp ramp = model::Ramp::kHold;  ///< static SAOs: the ramp of MVC
   /// DYN/TSSS: index into model.time_functions of TFUN `variation`, −1 when MVC = 0.
   int time_function = -1;
   double start = 0.0;  ///< the component's position in the start State (L)
@@ -152,18 +143,16 @@ struct PrescribedComponent {
 /// evaluated at many states. Non-const evaluation because its scratch is preallocated.
 class ForceModel {
  public:
-  /// The model of `sao` starting from `start`: DEAD or LIVE (statics), DYN, TSSS or MODE
-  /// (their FIX/FREE/MOVE/LOAD/LVAR/CURR records; DYN and TSSS read LVAR ILF, CURR NFLVRY and
-  /// MOVE MVC as TFUN numbers, accept motion codes 2 and 3 and hold gravity at 1). Returns
-  /// nullopt and fills `failure` (status failed, every message) when the SAO cannot be run:
-  /// an unsupported feature (slave nodes and rigid bodies, SURF, WIND, STEP heading changes,
-  /// STRU with CEPS ≠ 0 outside DEAD and MODE: "... not supported yet"), a record that refers
-  /// to something the model does not have, a TFUN that is missing or cannot be evaluated, a
-  /// start state of the wrong size, a non-finite start position. The messages name the
-  /// record and word as deck diagnostics do, e.g. "DEAD subanalysis, LOAD record 2, word 6
-  /// (NBEG): node 105 is not defined (PROB declares 100 nodes)", and also go to
-  /// context.diags when it is set. `model` and `sao` must outlive the force model.
-  static std::optional<ForceModel> Create(const model::Model& model, const deck::Sao& sao,
+  /// The model of the subanalysis `sub` (DEAD or LIVE statics, DYN, TSSS or MODE) starting
+  /// from `start`: its FIX/FREE changes, MOVE components, LOAD sets, their variation and the
+  /// CURR flow (DYN and TSSS read the variations as time functions, accept motion codes 2 and 3
+  /// and hold gravity at 1). Returns nullopt and fills `failure` (status failed, every message,
+  /// also to context.setup_errors) when it cannot run: slave nodes and rigid bodies ("... not
+  /// supported yet"), DIM in a static SAO, a start state of the wrong size or with a
+  /// non-finite position, a user model that is missing, a flow field that cannot be evaluated
+  /// once, an elastic seabed node without a contact area. `model` must outlive the force
+  /// model; `sub` need not (what it says is copied).
+  static std::optional<ForceModel> Create(const model::Model& model, const model::Subanalysis& sub,
                                           const StaticContext& context, const model::State& start,
                                           Summary* failure);
 
@@ -172,7 +161,6 @@ class ForceModel {
   ~ForceModel();
 
   const model::Model& model() const { return *model_; }
-  const deck::Sao& sao() const { return *sao_; }
   /// StaticContext::start_load_factor (clamped to [0, 1]; 0 for DYN, TSSS, MODE).
   double start_load_factor() const { return start_load_factor_; }
   /// The start State as given (its tensions are the dummy tensions of TangentOptions).
@@ -347,9 +335,10 @@ class ForceModel {
   struct Loads {
     Eigen::VectorXd gravity;  // 3NN: straight element and body weights/buoyancy
     std::vector<PointLoad> points;
-    deck::Ramp gravity_ramp = deck::Ramp::kUp;
-    std::array<deck::Ramp, 3> set_ramps{deck::Ramp::kHold, deck::Ramp::kHold, deck::Ramp::kHold};
-    deck::Ramp fluid_ramp = deck::Ramp::kHold;
+    model::Ramp gravity_ramp = model::Ramp::kUp;
+    std::array<model::Ramp, 3> set_ramps{model::Ramp::kHold, model::Ramp::kHold,
+                                         model::Ramp::kHold};
+    model::Ramp fluid_ramp = model::Ramp::kHold;
     std::array<int, 3> set_tfun{-1, -1, -1};  // DYN/TSSS: LVAR ILF TFUN indices
     int flow_tfun = -1;                       // DYN/TSSS: CURR NFLVRY TFUN index
     double scale = 0.0;                       // load_scale()
@@ -456,21 +445,19 @@ class ForceModel {
 
   ForceModel();
 
-  // Setup from the SAO (force_model_setup.cc; Setup calls the steps in this order).
-  bool Setup(const StaticContext& context, const model::State& start, Summary* failure);
-  bool CheckSubanalysis(bool is_static, const model::State& start, deck::SetupErrors* errors);
-  void CheckNotSupported(deck::SetupErrors* errors);
-  void SetupFixity(deck::SetupErrors* errors);
-  void SetupMoves(bool is_static, const model::State& start, deck::SetupErrors* errors,
-                  bool* needs_user_tfun);
-  void SetupPointLoads(deck::SetupErrors* errors);
-  void SetupLoadVariation(deck::SetupErrors* errors, bool* needs_user_tfun);
-  void SetupFlow(deck::SetupErrors* errors, bool* needs_user_tfun);
-  void SetupDragModels(bool needs_user_tfun, deck::SetupErrors* errors);
-  bool SetupFlowOnce(deck::SetupErrors* errors);
-  bool CheckSeabedAreas(deck::SetupErrors* errors);
-  int CheckTfun(int number, const deck::RawRecord& raw, const std::string& label, int word,
-                const char* name, deck::SetupErrors* errors, bool* needs_user) const;
+  // Setup from the subanalysis (force_model_setup.cc; Setup calls the steps in this order).
+  bool Setup(const model::Subanalysis& sub, const StaticContext& context, const model::State& start,
+             Summary* failure);
+  bool CheckSubanalysis(const model::Subanalysis& sub, bool is_static, const model::State& start,
+                        SetupErrors* errors);
+  void CheckNotSupported(SetupErrors* errors);
+  void SetupFixity(const model::Subanalysis& sub);
+  void SetupMoves(const model::Subanalysis& sub, const model::State& start);
+  void SetupLoads(const model::Subanalysis& sub);
+  void SetupFlow(const model::Subanalysis& sub);
+  void SetupDragModels(bool needs_user_tfun, SetupErrors* errors);
+  bool SetupFlowOnce(SetupErrors* errors);
+  bool CheckSeabedAreas(SetupErrors* errors);
 
   // Loads, constraints and payout changes (force_model.cc).
   void SetupGravity(const model::State& start);
@@ -521,7 +508,6 @@ class ForceModel {
                       double* pressure) const;
 
   const model::Model* model_ = nullptr;
-  const deck::Sao* sao_ = nullptr;
   model::State start_;
   Eigen::VectorXd start_positions_;
   std::string label_;

@@ -12,10 +12,9 @@
 #include <utility>
 #include <vector>
 
-#include "seadyn/deck/diagnostics.h"
-#include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
+#include "seadyn/model/subanalysis.h"
 #include "seadyn/physics/user_models.h"
 #include "seadyn/solve/force_model.h"
 #include "seadyn/solve/mass.h"
@@ -44,18 +43,16 @@ struct StepContext {
   /// An SBUO record: the vertical component of a node held by a limit follows its motion.
   struct Sbuo {
     int component = 0;
-    deck::MotionCode motion = deck::MotionCode::kDisplacement;
+    model::MotionCode motion = model::MotionCode::kDisplacement;
     int time_function = -1;
     double amplitude = 0.0;
     double coordinate = 0.0;  ///< the limit's CORDLM (L)
     double up = 1.0;          ///< +1 when the axis points up
   };
 
-  /// Creates the force model of `*model` and `*sao` at `start` and sizes every vector; the
-  /// SBUO records are checked (their errors into `failure` and `diags`). False with
-  /// `failure` filled when the problem cannot be built.
-  bool Build(const model::State& start, deck::Diagnostics* diags,
-             const physics::UserModels* context_user_models, Summary* failure);
+  /// Creates the force model of `*model` and `sub` at `start`, sizes every vector and collects
+  /// the SBUO motions. False with `failure` filled when the problem cannot be built.
+  bool Build(const model::State& start, const DynamicContext& context, Summary* failure);
   /// The nodal mass at `state` (with the IMPA mass-only bodies) and its inverse. False with
   /// `*msg` when the state does not match the model.
   bool ComputeMass(const model::State& state, std::string* msg);
@@ -94,7 +91,7 @@ struct StepContext {
 
   // Owned copies (stable addresses: the force model keeps pointers to them).
   std::unique_ptr<model::Model> model;
-  std::unique_ptr<deck::Sao> sao;
+  model::Subanalysis sub;
   DynamicOptions options;
   std::string label;
   const physics::UserModels* user_models = nullptr;
@@ -144,11 +141,10 @@ struct StepContext {
   std::string why;           ///< the reason of the last failure
 
  private:
-  bool BuildProblem(const model::State& start, deck::Diagnostics* diags,
-                    const physics::UserModels* context_user_models, Summary* failure);
+  bool BuildProblem(const model::State& start, const DynamicContext& context, Summary* failure);
   void CollectElements(const model::State& start);
   void CollectReleaseFactors();
-  bool CollectSbuo(deck::Diagnostics* diags, Summary* failure);
+  void CollectSbuo();
   void AddMaterialDamping(double h, const Eigen::VectorXd& xs, const Eigen::VectorXd& vs,
                           Eigen::VectorXd* out);
   void AddRayleighDamping(const Eigen::VectorXd& vs, Eigen::VectorXd* out, bool rayleigh_k);

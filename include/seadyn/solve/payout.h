@@ -9,9 +9,10 @@
 /// Units are the deck's own: L length, T time (rates L/T). Node and element numbers in
 /// messages and in PayoutEvent are the deck's (NodeId, ElementId: 1-based).
 ///
-/// Failure: Create returns nullopt with a failed Summary (and deck errors in context.diags)
-/// naming the SAO, the record and the word, e.g. "DYN subanalysis, PAYO record 1, word 3
-/// (JPELT): element 7 is not defined (PROB declares 5 elements)". Advance never aborts: it
+/// Failure: the PAYO records are checked when the subanalysis is built
+/// (model/subanalysis_builder.h); Create returns nullopt with a failed Summary only for invalid
+/// options, a start State that does not fit the model or a missing user model. Advance never
+/// aborts: it
 /// returns false with `*why` only for a non-finite rate (a user TFUN) or an internal
 /// inconsistency (sizes of the State and the Model disagree).
 ///
@@ -27,7 +28,6 @@
 #include <string>
 #include <vector>
 
-#include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
 #include "seadyn/solve/force_model.h"
@@ -140,18 +140,13 @@ class Payout {
   struct End;  // one end's state (payout.cc)
 
  public:
-  /// The ends of `sao`'s PAYO records (none: an empty Payout, which Advance leaves alone),
-  /// checked against `model` and `start`: JOP (word 2) a defined node, fixed (code 1-3) or
-  /// named by a MOVE record in each component (note 4), JPELT (word 3) a defined, active
-  /// element at JOP with a positive l0; AMAXL (word 5) ≥ 0 and not NaN; NGROW (word 6) reserved
-  /// elements JPELT + k·NELPOI (k = 1..NGROW) defined, inactive, each joining the previous
-  /// payout node to a node with codes 1-3 in every component; NSHRINK (word 7) elements
-  /// JPELT − k·NELPOI defined, active, sequentially connected (no branch: the shared node has
-  /// no other active element); NELPOI (word 8) ≠ 0 when NGROW or NSHRINK > 0; NPOVRY (word 9)
-  /// a TFUN that can be evaluated; no element or node claimed by two ends. Returns nullopt
-  /// with every error in `failure` (status failed) and context.diags. `model` need not outlive
-  /// the Payout (the Payout keeps numbers, not pointers); context.user_models must.
-  static std::optional<Payout> Create(const model::Model& model, const deck::Sao& sao,
+  /// The payout ends of the subanalysis `sub` (model::Subanalysis::payout_ends, checked
+  /// against the model and the start State when it was built; none: an empty Payout, which
+  /// Advance leaves alone). Returns nullopt with the errors in `failure` (status failed) and
+  /// context.setup_errors when the options are not valid, `start` does not fit `model` or a
+  /// user time function cannot be evaluated. `model` need not outlive the Payout (the Payout
+  /// keeps numbers, not pointers); context.user_models must.
+  static std::optional<Payout> Create(const model::Model& model, const model::Subanalysis& sub,
                                       const StaticContext& context, const model::State& start,
                                       const PayoutOptions& options, Summary* failure);
 
@@ -244,7 +239,6 @@ class Payout {
   void ReportExhausted(int end, double t1, double l0, double ref, PayoutReport* report);
   void ReportStop(int end, double t1, bool at_floor, double floor, double requested,
                   PayoutReport* report) const;
-  class EndReader;  // Create's reading of the PAYO records
 
   PayoutOptions options_;
   std::vector<End> ends_;

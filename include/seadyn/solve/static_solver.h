@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
+#include "seadyn/model/subanalysis.h"
 #include "seadyn/solve/force_model.h"
 #include "seadyn/solve/summary.h"
 
@@ -38,25 +38,12 @@ struct StaticResult {
 };
 
 /// The solution words of SOLU, STEP and OUTP for a static method, with their defaults.
-/// The form of RNORM (SOLU note 2), chosen by the sign of RERR.
-enum class ResidualNormForm {
-  kRelativeToMaxTension,  ///< RERR > 0: RMS of the free components' residuals over T_max
-  kRmsAllComponents,      ///< RERR <= 0: RMS over all 3·NN components (F)
-};
-/// The form of DNORM (SOLU note 2), chosen by the sign of DERR.
-enum class DisplacementNormForm {
-  kRms,                  ///< DERR > 0: RMS of the correction over the free components (L)
-  kRelativeToIncrement,  ///< DERR <= 0: |correction| / |increment of the step|
-};
-/// The load step control of JMPDT (SOLU word 12).
-enum class StepGrowth {
-  kForced,          ///< JMPDT < 0, the manual's forced step: in DEAD, LIVE and TSSS as kNone
-  kNone,            ///< JMPDT = 0: a reduced step is not grown again
-  kAfterGoodSteps,  ///< JMPDT = n > 0: a reduced step doubles after n good steps
-};
+using model::DisplacementNormForm;
+using model::ResidualNormForm;
+using model::StepGrowth;
 
 struct StaticOptions {
-  deck::SolutionMethod method = deck::SolutionMethod::kMnr;
+  model::SolutionMethod method = model::SolutionMethod::kMnr;
   double dmu = 0.0;  ///< DMU (none when not given; VR methods pick their own default)
   bool dmu_given = false;
   double residual_tolerance = 0.001;  ///< |RERR| (SOLU word 4)
@@ -83,7 +70,8 @@ struct StaticOptions {
   /// spectral radius of K̃⁻¹K_d is below 1 (towed body of 8.1: about 0.27). 0: none (default).
   int nup = 0;
 
-  static StaticOptions FromSao(const deck::Sao& sao);
+  /// From a DEAD, LIVE or TSSS subanalysis (SOLU, STEP, OUTP).
+  static StaticOptions FromSubanalysis(const model::Subanalysis& sub);
   /// Checks the ranges (tolerances finite and >= 0, LMITER >= 1, KONVRT >= 0, JSTEPR >= 1).
   /// False with `*why`, e.g. "LMITER must be at least 1, got -3".
   bool IsValid(std::string* why) const;
@@ -120,10 +108,10 @@ class OutputSchedule {
 void AppendFrame(ForceModel& problem, double load_factor, const Eigen::VectorXd& x,
                  const Eigen::VectorXd& r, std::vector<Frame>* frames);
 
-/// Runs the DEAD or LIVE subanalysis `sao` from `state` (the start state; its tensions are the
+/// Runs the DEAD or LIVE subanalysis `sub` from `state` (the start state; its tensions are the
 /// dummy tensions of the first step). Never throws or aborts: a failure is a Summary with
 /// status failed and the manual's message, and the last good state. Never a NaN in the result.
-StaticResult SolveStatic(const model::Model& model, const deck::Sao& sao,
+StaticResult SolveStatic(const model::Model& model, const model::Subanalysis& sub,
                          const StaticContext& context, model::State state);
 
 /// VRR and VRS, implemented in src/solve/viscous_relaxation.cc (declared here so that

@@ -21,10 +21,9 @@
 #include <utility>
 #include <vector>
 
-#include "seadyn/deck/diagnostics.h"
-#include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
+#include "seadyn/model/subanalysis.h"
 #include "seadyn/solve/force_model.h"
 #include "seadyn/solve/mass.h"
 #include "seadyn/solve/payout.h"
@@ -56,43 +55,51 @@ struct DynamicOptions {
   /// dtu ≤ 0: that many times the DT estimate (DTU = −B).
   double dtu = 0.0;
   double dtu_scale = 0.0;
-  double t0 = 0.0;       ///< T (TIME word 4), the start time of a fresh run
-  double tmax = 0.0;     ///< TMAX (T)
-  double alpha = 0.0;    ///< ALPNEW (HHT α, −1/3 ≤ α ≤ 0)
-  double beta = 0.25;    ///< BETNEW
-  double gamma = 0.5;    ///< GAMNEW
-  double derr = 0.001;   ///< DERR: > 0 DNORM relative to the step's increment, < 0 absolute RMS (L)
-  double rerr = 0.001;   ///< RERR (kNewmarkIterated): > 0 RNORM/T_max, < 0 RMS (F)
-  double dalpha = 0.0;   ///< DALPHA (1/T)
-  double dbeta = 0.0;    ///< DBETA (T)
-  int jmpdt = 2;         ///< JMPDT: < 0 step forced, 0 no growth, n > 0 growth after n steps
+  double t0 = 0.0;     ///< T (TIME word 4), the start time of a fresh run
+  double tmax = 0.0;   ///< TMAX (T)
+  double alpha = 0.0;  ///< ALPNEW (HHT α, −1/3 ≤ α ≤ 0)
+  double beta = 0.25;  ///< BETNEW
+  double gamma = 0.5;  ///< GAMNEW
+  /// |DERR| (SOLU word 5): the bound of DNORM, in its form below (L for kRms).
+  double displacement_tolerance = 0.001;
+  /// DERR's sign in DYN: > 0 DNORM relative to the step's increment, < 0 the RMS (L).
+  model::DisplacementNormForm displacement_norm = model::DisplacementNormForm::kRelativeToIncrement;
+  /// |RERR| (SOLU word 4, kNewmarkIterated): the bound of RNORM in its form below.
+  double residual_tolerance = 0.001;
+  /// RERR's sign: > 0 RNORM / T_max, < 0 the RMS (F).
+  model::ResidualNormForm residual_norm = model::ResidualNormForm::kRelativeToMaxTension;
+  double dalpha = 0.0;  ///< DALPHA (1/T)
+  double dbeta = 0.0;   ///< DBETA (T)
+  /// JMPDT (SOLU word 12): the step forced (< 0), never grown (0), or doubled after n good
+  /// steps (n > 0, good_steps_before_growth).
+  model::StepGrowth step_growth = model::StepGrowth::kAfterGoodSteps;
+  int good_steps_before_growth = 2;
   int lmiter = 200;      ///< LMITER
   int konvrt = 3;        ///< KONVRT
   MassOptions mass;      ///< lumped diagonal with added mass by default
   PayoutOptions payout;  ///< the PAYO ends' options (solve/payout.h)
 
-  /// From a DYN SAO: SOLU DIM (default) → kDim, SOLU RFB → kNewmarkRfb, and SOLU RFB with
-  /// LMITER (word 13) written and > 1 → kNewmarkIterated with that iteration limit (our
+  /// From a DYN subanalysis: SOLU DIM (default) → kDim, SOLU RFB → kNewmarkRfb, and SOLU RFB
+  /// with LMITER (word 13) written and > 1 → kNewmarkIterated with that iteration limit (our
   /// extension: the manual's RFB never iterates, so the word is free there). TIME words as
   /// given; BETNEW not given: the method's default β (1/12 for DIM and RFB, the manual's;
   /// 1/4 for kNewmarkIterated). DALPHA/DBETA from SOLU words 6/7 (default 0).
-  static DynamicOptions FromSao(const deck::Sao& sao);
+  static DynamicOptions FromSubanalysis(const model::Subanalysis& sub);
   /// A copy with `m` and, when BETNEW was not given (`beta_given` false), the method's
   /// default β (1/12 DIM and RFB, 1/4 iterated).
   DynamicOptions WithMethod(DynamicMethod m) const;
   bool beta_given = false;  ///< TIME word 7 was written
 
-  /// Checks ranges (0 < β ≤ 1/2, γ ≥ 1/2, −1/3 ≤ α ≤ 0, TMAX > T for a SAO run, LMITER ≥ 1,
-  /// KONVRT ≥ 0). False with `*why` e.g. "BETNEW must be in (0, 0.5], got 0".
+  /// Checks ranges (0 < β ≤ 1/2, γ ≥ 1/2, −1/3 ≤ α ≤ 0, DT finite, LMITER ≥ 1, KONVRT ≥ 0,
+  /// the tolerances positive and finite). False with `*why` e.g. "BETNEW must be in (0, 0.5],
+  /// got 0".
   bool IsValid(std::string* why) const;
 };
 
-/// What SolveDynamic and the node pass besides the model, the SAO and the state.
+/// What SolveDynamic and the node pass besides the model, the subanalysis and the state.
 struct DynamicContext {
-  /// Input-consistency errors of the SAO (as StaticContext::diags); may be null.
-  deck::Diagnostics* diags = nullptr;
-  /// Names the SAO in messages; "DYN subanalysis" when empty.
-  std::string label;
+  /// Where the setup errors no record names go besides the failed Summary (may be empty).
+  SetupErrorSink setup_errors;
   /// The problem's user models (null: the model's own). Must outlive the run.
   const physics::UserModels* user_models = nullptr;
   /// The start State is a restart point of the same DYN run (REST continuation): keep its
@@ -150,15 +157,16 @@ struct StepReport {
 
 class Stepper {
  public:
-  /// Sets up a DYN from `sao` (a DYN SAO; null: an empty one, nothing but the model, the
-  /// state's fixity and `options`) and `options` (DynamicOptions::FromSao(sao) for a deck run).
-  /// Copies `model` and `sao` (the stepper owns them: payout grows its model). Applies INIT and
-  /// IMPA unless context.continuation, computes the start accelerations when `*start` has none
-  /// (or not a continuation), sets start->time = T and the step (estimated when DT ≤ 0) into
-  /// start->step_control. Returns nullopt with `*failure` (status failed, messages naming the
-  /// record and word as deck diagnostics do; "IMPROPERLY DEFINED DYNAMIC PROBLEM COMPONENT c HAS
-  /// NO MASS" for a free component without mass) when the DYN cannot run.
-  static std::optional<Stepper> Create(const model::Model& model, const deck::Sao* sao,
+  /// Sets up a DYN from the subanalysis `sub` (built by model::BuildSubanalysis, or
+  /// model::EmptySubanalysis(kDyn) for nothing but the model, the state's fixity and
+  /// `options`) and `options` (DynamicOptions::FromSubanalysis(sub) for a deck run). Copies
+  /// `model` and `sub` (the stepper owns them: payout grows its model). Applies INIT and IMPA
+  /// unless context.continuation, computes the start accelerations when `*start` has none (or
+  /// not a continuation), sets start->time = T and the step (estimated when DT ≤ 0) into
+  /// start->step_control. Returns nullopt with `*failure` (status failed, the messages;
+  /// "IMPROPERLY DEFINED DYNAMIC PROBLEM COMPONENT c HAS NO MASS" for a free component without
+  /// mass) when the DYN cannot run.
+  static std::optional<Stepper> Create(const model::Model& model, const model::Subanalysis& sub,
                                        const DynamicOptions& options, const DynamicContext& context,
                                        model::State* start, Summary* failure);
 

@@ -11,9 +11,9 @@
 #include <optional>
 #include <vector>
 
-#include "seadyn/deck/sao_records.h"
 #include "seadyn/model/model.h"
 #include "seadyn/model/state.h"
+#include "seadyn/model/subanalysis.h"
 #include "seadyn/solve/force_model.h"
 #include "seadyn/solve/static_solver.h"
 #include "seadyn/solve/summary.h"
@@ -34,10 +34,10 @@ struct TsssResult {
   int steps = 0;  ///< converged time steps
 };
 
-/// Runs the TSSS subanalysis `sao` from `start`. `context.continuation` (a REST of the same
+/// Runs the TSSS subanalysis `sub` from `start`. `context.continuation` (a REST of the same
 /// TSSS): start at start.time instead of TIME word 4. Never throws or aborts; never a NaN in
 /// the result.
-TsssResult SolveTsss(const model::Model& model, const deck::Sao& sao, const StaticContext& context,
-                     model::State start);
+TsssResult SolveTsss(const model::Model& model, const model::Subanalysis& sub,
+                     const StaticContext& context, model::State start);
 
 }  // namespace seadyn::solve

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../../sao_shims.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"
 #include "seadyn/model/builder.h"
@@ -85,8 +86,10 @@ inline StaticRun RunStaticDeck(const std::string& text, const std::string& label
   for (const deck::Sao& sao : problem.saos) {
     if (run++ >= max_saos) break;
     solve::StaticContext context;
-    context.diags = &r.diags;
-    r.results.push_back(solve::SolveStatic(r.checked.builds[0]->model, sao, context, state));
+    model::SubanalysisContext resolve;
+    resolve.diags = &r.diags;
+    r.results.push_back(
+        solve::SolveStatic(r.checked.builds[0]->model, sao, context, state, resolve));
     state = r.results.back().state;
     if (r.results.back().summary.failed()) break;
   }

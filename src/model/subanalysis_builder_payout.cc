@@ -1,21 +1,82 @@
-// Payout::EndReader: the PAYO records of an SAO read and checked into payout ends.
+// The PAYO records of a DYN or TSSS read and checked into payout ends (7.1.11 notes 2-4),
+// against the model and the start State.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
-#include "payout_internal.h"
-#include "seadyn/deck/record_reader.h"
+#include "seadyn/common/format.h"
 #include "seadyn/physics/time_function.h"
-#include "seadyn/physics/user_models.h"
-#include "seadyn/solve/payout.h"
+#include "subanalysis_builder_internal.h"
 
-namespace seadyn::solve {
+namespace seadyn::model::subanalysis_internal {
 
-using namespace payout_internal;  // NOLINT(build/namespaces): the payout files' own helpers
-using deck::SetupErrors;
-using model::Constraint;
+namespace {
 
-void Payout::EndReader::ClaimElement(int e, int word, const char* name) {
+std::string Fmt(double v) { return common::FormatG(v); }
+const char* DirectionName(int j) {
+  static const char* const kNames[] = {"X", "Y", "Z"};
+  return kNames[j];
+}
+std::string ElementName(int e) { return "element " + Num(e + 1); }
+std::string NodeName(int n) { return "node " + Num(n + 1); }
+
+/// The end of element `e` (0-based) that is not node `n` (0-based), or −1 when `e` does not
+/// end at `n`. (An element with both ends at `n` returns `n`.)
+int OtherEnd(const Model& m, int e, int n) {
+  const Element& el = m.elements[U(e)];
+  const int a = el.nodes[0].index();
+  const int b = el.nodes[1].index();
+  if (a == n) return b;
+  if (b == n) return a;
+  return -1;
+}
+
+/// Reads the PAYO records one by one; every error is reported at its record and word.
+class PayoutEndReader {
+ public:
+  PayoutEndReader(const Model& model, const deck::Sao& sao, const State& start,
+                  const physics::UserModels* user, const std::string& sao_label,
+                  deck::SetupErrors* errors)
+      : model_(model),
+        sao_(sao),
+        start_(start),
+        user_(user),
+        sao_label_(sao_label),
+        errors_(*errors),
+        nn_(model.node_count()),
+        ne_(model.element_count()),
+        element_owner_(U(ne_), -1),
+        node_owner_(U(nn_), -1) {}
+
+  /// The end of PAYO record k.
+  PayoutEnd Read(std::size_t k);
+
+ private:
+  bool ReadWords();
+  void ReadTimeFunction(PayoutEnd* end);
+  bool CheckPayoutNodeAndElement(int p, int e);
+  void ReadGrowthReserve(int p);
+  void ReadReelInChain(int p, int e, PayoutEnd* end);
+  void ClaimElement(int e, int word, const char* name);
+  void ClaimNode(int n, int word, const char* name);
+
+  const Model& model_;
+  const deck::Sao& sao_;
+  const State& start_;
+  const physics::UserModels* user_;
+  const std::string& sao_label_;
+  deck::SetupErrors& errors_;
+  const int nn_, ne_;
+  std::vector<int> element_owner_;  // end index claiming each element
+  std::vector<int> node_owner_;
+  // The record being read.
+  const deck::PayoRecord* rec_ = nullptr;
+  std::string label_;
+  int end_index_ = 0;
+};
+
+void PayoutEndReader::ClaimElement(int e, int word, const char* name) {
   if (element_owner_[U(e)] >= 0 && element_owner_[U(e)] != end_index_) {
     errors_.Word(
         rec_->raw, label_, word, name,
@@ -24,7 +85,7 @@ void Payout::EndReader::ClaimElement(int e, int word, const char* name) {
   element_owner_[U(e)] = end_index_;
 }
 
-void Payout::EndReader::ClaimNode(int n, int word, const char* name) {
+void PayoutEndReader::ClaimNode(int n, int word, const char* name) {
   if (node_owner_[U(n)] >= 0 && node_owner_[U(n)] != end_index_) {
     errors_.Word(
         rec_->raw, label_, word, name,
@@ -33,51 +94,50 @@ void Payout::EndReader::ClaimNode(int n, int word, const char* name) {
   node_owner_[U(n)] = end_index_;
 }
 
-void Payout::EndReader::Read(std::size_t k, End* end) {
+PayoutEnd PayoutEndReader::Read(std::size_t k) {
   const deck::PayoRecord& rec = sao_.payo[k];
   rec_ = &rec;
-  label_ = result_.sao_label_ + ", " + deck::RecordLabel("PAYO", int(k) + 1);
+  label_ = sao_label_ + ", " + deck::RecordLabel("PAYO", int(k) + 1);
   end_index_ = static_cast<int>(k);
-  end->label = label_;
-  end->base_rate = rec.rate;
-  end->amaxl = rec.mitosis_length;
-  end->increment = rec.element_increment;
-  end->grow_declared = rec.grow;
-  end->growth_available = rec.grow;
+  PayoutEnd end;
+  end.label = label_;
+  end.rate = rec.rate;
+  end.mitosis_length = rec.mitosis_length;
+  end.element_increment = rec.element_increment;
+  end.growth_elements = rec.grow;
   const int p = rec.node - 1;
   const int e = rec.element - 1;
   const bool defined = ReadWords();
-  ReadTimeFunction(end);
-  if (!defined) return;
+  ReadTimeFunction(&end);
+  if (!defined) return end;
   ClaimNode(p, 2, "JOP");
   ClaimElement(e, 3, "JPELT");
-  if (!CheckPayoutNodeAndElement(p, e)) return;
-  end->payout_node = p;
-  end->payout_element = e;
-  end->start_l0 = start_.unstretched_lengths[e];
-  end->entry_l0 = end->start_l0;
-  if (!(end->start_l0 > 0.0)) {
+  if (!CheckPayoutNodeAndElement(p, e)) return end;
+  end.node = p;
+  end.element = e;
+  const double l0 = start_.unstretched_lengths[e];
+  if (!(l0 > 0.0)) {
     errors_.Word(rec.raw, label_, 3, "JPELT",
-                 ElementName(e) + " has unstretched length " + Fmt(end->start_l0) +
+                 ElementName(e) + " has unstretched length " + Fmt(l0) +
                      ": the payout element needs a positive length");
   }
   ReadGrowthReserve(p);
-  ReadReelInChain(p, e, end);
-  end->line_length = end->LineLength(start_);
+  ReadReelInChain(p, e, &end);
+  return end;
 }
 
-bool Payout::EndReader::ReadWords() {
+bool PayoutEndReader::ReadWords() {
   // Words 2-8; false when the node or element is undefined or NELPOI is 0.
   const deck::PayoRecord& rec = *rec_;
   bool ok = true;
   if (rec.node < 1 || rec.node > nn_) {
     errors_.Word(rec.raw, label_, 2, "JOP",
-                 deck::NotDeclared("node " + Num(rec.node), nn_, "node"));
+                 common::NotDeclared("node " + Num(rec.node), nn_, "node"));
     ok = false;
   }
   if (rec.element < 1 || rec.element > ne_) {
     errors_.Word(rec.raw, label_, 3, "JPELT",
-                 deck::NotDeclared("element " + Num(rec.element), ne_, "element"));
+                 common::NotDeclared("element " + Num(rec.element), ne_, "element"));
     ok = false;
   }
   if (!std::isfinite(rec.rate)) {
@@ -100,7 +160,7 @@ bool Payout::EndReader::ReadWords() {
   return ok;
 }
 
-void Payout::EndReader::ReadTimeFunction(End* end) {
+void PayoutEndReader::ReadTimeFunction(PayoutEnd* end) {
   const deck::PayoRecord& rec = *rec_;
   if (rec.time_function <= 0) return;
   const int index = model_.FindTimeFunction(rec.time_function);
@@ -109,18 +169,15 @@ void Payout::EndReader::ReadTimeFunction(End* end) {
                  "time function " + Num(rec.time_function) + " is not defined by a TFUN record");
     return;
   }
-  const model::TimeFunction& f = model_.time_functions[U(index)];
   std::string why;
-  if (!physics::CheckTimeFunction(f, user_, &why)) {
+  if (!physics::CheckTimeFunction(model_.time_functions[U(index)], user_, &why)) {
     errors_.Word(rec.raw, label_, 9, "NPOVRY", why);
     return;
   }
-  if (f.code < 0) needs_user_ = true;
-  end->tfun = static_cast<int>(result_.time_functions_.size());
-  result_.time_functions_.push_back(f);
+  end->time_function = index;
 }
 
-bool Payout::EndReader::CheckPayoutNodeAndElement(int p, int e) {
+bool PayoutEndReader::CheckPayoutNodeAndElement(int p, int e) {
   const deck::PayoRecord& rec = *rec_;
   // 7.1.11 note 4: payout only at fixed or moved nodes, all three components.
   const deck::MoveRecord* move = nullptr;
@@ -128,7 +185,7 @@ bool Payout::EndReader::CheckPayoutNodeAndElement(int p, int e) {
     if (m.node == rec.node) move = &m;
   }
   for (int j = 0; j < 3; ++j) {
-    const bool moved = move != nullptr && move->components[U(j)].motion != deck::MotionCode::kNone;
+    const bool moved = move != nullptr && move->components[U(j)].motion != MotionCode::kNone;
     if (start_.fixity[U(3 * p + j)] == Constraint::kFree && !moved) {
       errors_.Word(rec.raw, label_, 2, "JOP",
                    NodeName(p) + " is free in " + DirectionName(j) +
@@ -147,7 +204,7 @@ bool Payout::EndReader::CheckPayoutNodeAndElement(int p, int e) {
   }
   const int inner = OtherEnd(model_, e, p);
   if (inner < 0 || inner == p) {
-    const model::Element& el = model_.elements[U(e)];
+    const Element& el = model_.elements[U(e)];
     errors_.Word(rec.raw, label_, 3, "JPELT",
                  ElementName(e) + " does not end at payout node " + Num(rec.node) +
                      " (it joins nodes " + Num(el.nodes[0].number) + " and " +
@@ -157,7 +214,7 @@ bool Payout::EndReader::CheckPayoutNodeAndElement(int p, int e) {
   return ok;
 }
 
-void Payout::EndReader::ReadGrowthReserve(int p) {
+void PayoutEndReader::ReadGrowthReserve(int p) {
   // JPELT + k NELPOI, each joining the payout node before it to a reserved node (7.1.11
   // note 2).
   const deck::PayoRecord& rec = *rec_;
@@ -168,7 +225,7 @@ void Payout::EndReader::ReadGrowthReserve(int p) {
                               Num(rec.element_increment) + ", reserved for growth)";
     if (number < 1 || number > ne_) {
       errors_.Word(rec.raw, label_, 6, "NGROW",
-                   deck::NotDeclared("element " + Num(number) + which, ne_, "element"));
+                   common::NotDeclared("element " + Num(number) + which, ne_, "element"));
       return;
     }
     const int r = number - 1;
@@ -182,7 +239,7 @@ void Payout::EndReader::ReadGrowthReserve(int p) {
     }
     const int q = OtherEnd(model_, r, previous_node);
     if (q < 0 || q == previous_node) {
-      const model::Element& el = model_.elements[U(r)];
+      const Element& el = model_.elements[U(r)];
       errors_.Word(rec.raw, label_, 6, "NGROW",
                    ElementName(r) + which + " does not join " + NodeName(previous_node) +
                        " (the payout node when it enters; it joins nodes " +
@@ -207,10 +264,10 @@ void Payout::EndReader::ReadGrowthReserve(int p) {
   }
 }
 
-void Payout::EndReader::ReadReelInChain(int p, int e, End* end) {
+void PayoutEndReader::ReadReelInChain(int p, int e, PayoutEnd* end) {
   // The elements for reel-in: JPELT − k NELPOI, sequentially connected (note 3).
   const deck::PayoRecord& rec = *rec_;
-  std::vector<End::Link> behind;
+  std::vector<int> behind;
   int inner_node = OtherEnd(model_, e, p);
   int outer_element = e;
   for (int s = 1; s <= rec.shrink; ++s) {
@@ -219,7 +276,7 @@ void Payout::EndReader::ReadReelInChain(int p, int e, End* end) {
                               Num(rec.element_increment) + ", for reel-in)";
     if (number < 1 || number > ne_) {
       errors_.Word(rec.raw, label_, 7, "NSHRINK",
-                   deck::NotDeclared("element " + Num(number) + which, ne_, "element"));
+                   common::NotDeclared("element " + Num(number) + which, ne_, "element"));
       break;
     }
     const int f = number - 1;
@@ -255,12 +312,25 @@ void Payout::EndReader::ReadReelInChain(int p, int e, End* end) {
       break;
     }
     ClaimNode(inner_node, 7, "NSHRINK");
-    behind.push_back({f, ChainEntry::kStart, -1});
+    behind.push_back(f);
     outer_element = f;
     inner_node = b;
   }
-  for (auto it = behind.rbegin(); it != behind.rend(); ++it) end->chain.push_back(*it);
-  end->chain.push_back({e, ChainEntry::kStart, -1});
+  end->chain.assign(behind.rbegin(), behind.rend());
+  end->chain.push_back(e);
 }
 
-}  // namespace seadyn::solve
+}  // namespace
+
+void SubanalysisReader::ReadPayoutEnds() {
+  // The state must fit the model before its codes and lengths are read (Payout::Create says
+  // so in the solver's terms).
+  if (start_.fixity.size() != U(3 * nn_) || start_.active.size() != U(ne_) ||
+      start_.unstretched_lengths.size() != ne_) {
+    return;
+  }
+  PayoutEndReader reader(model_, sao_, start_, user_models_, sub_.label, &errors_);
+  for (std::size_t k = 0; k < sao_.payo.size(); ++k) sub_.payout_ends.push_back(reader.Read(k));
+}
+
+}  // namespace seadyn::model::subanalysis_internal
