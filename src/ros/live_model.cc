@@ -6,6 +6,7 @@
 
 #include "seadyn/common/text.h"
 #include "seadyn/deck/tokenizer.h"
+#include "seadyn/model/subanalysis_builder.h"
 #include "seadyn/run/check.h"
 #include "seadyn/solve/static_solver.h"
 
@@ -100,7 +101,8 @@ void PrepareLiveDyn(const LiveOptions& options, bool has_dyn, deck::Sao* dyn_sao
 solve::DynamicOptions LiveDynamicOptions(const LiveOptions& options, bool has_dyn,
                                          const deck::Sao& dyn_sao, std::vector<std::string>* msgs) {
   solve::DynamicOptions o =
-      has_dyn ? solve::DynamicOptions::FromSao(dyn_sao) : solve::DynamicOptions{};
+      has_dyn ? solve::DynamicOptions::FromSubanalysis(model::SubanalysisOptions(dyn_sao))
+              : solve::DynamicOptions{};
   switch (options.solver) {
     case SolverChoice::kDeck:
       break;
@@ -192,13 +194,21 @@ std::optional<LiveModel> LiveModel::Create(const LiveOptions& options, StartupRe
 }
 
 bool LiveModel::StartStepper(std::vector<std::string>* messages) {
-  solve::DynamicContext context;
-  context.label = "live DYN";
-  context.user_models = deck_model_->user_models.get();
+  // The deck's DYN records resolved for the model from the live state (an empty DYN when the
+  // deck has none).
+  model::SubanalysisContext resolve;
+  resolve.label = "live DYN";
+  resolve.user_models = deck_model_->user_models.get();
+  deck::Sao dyn = dyn_sao_;
+  dyn.type = deck::SaoType::kDyn;
   solve::Summary failure;
+  model::Subanalysis sub;
   model::State start = state_;
-  stepper_ =
-      solve::Stepper::Create(*deck_model_, &dyn_sao_, dyn_options_, context, &start, &failure);
+  if (model::BuildSubanalysis(*deck_model_, dyn, start, resolve, &sub, &failure.messages)) {
+    solve::DynamicContext context;
+    context.user_models = deck_model_->user_models.get();
+    stepper_ = solve::Stepper::Create(*deck_model_, sub, dyn_options_, context, &start, &failure);
+  }
   if (!stepper_) {
     std::string why = "the live DYN cannot run";
     for (const std::string& s : failure.messages) why += ": " + s;
@@ -206,8 +216,8 @@ bool LiveModel::StartStepper(std::vector<std::string>* messages) {
     return false;
   }
   state_ = std::move(start);
-  force_problem_.reset();
-  force_model_ = nullptr;
+  node_forces_.reset();
+  node_forces_model_ = nullptr;
   return true;
 }
 
@@ -409,31 +419,38 @@ analysis::AnalysisOutput LiveModel::RunStatic(const StaticRequest& request, bool
   return r;
 }
 
-void LiveModel::RebuildForceProblem() {
+void LiveModel::RebuildNodeForces() {
   solve::StaticContext context;
   context.user_models = model().user_models.get();
-  solve::Summary failure;
-  auto p = solve::ForceModel::Create(model(), dyn_sao_, context, state_, &failure);
-  force_problem_ = p ? std::make_unique<solve::ForceModel>(std::move(*p)) : nullptr;
-  force_model_ = &model();
-  force_r_.resize(3 * model().node_count());
+  deck::Sao dyn = dyn_sao_;
+  dyn.type = deck::SaoType::kDyn;
+  model::SubanalysisContext resolve;
+  resolve.label = "live DYN";
+  model::Subanalysis sub;
+  std::optional<solve::ForceModel> p;
+  if (model::BuildSubanalysis(model(), dyn, state_, resolve, &sub, nullptr)) {
+    p = solve::ForceModel::Create(model(), sub, context, state_, nullptr);
+  }
+  node_forces_ = p ? std::make_unique<solve::ForceModel>(std::move(*p)) : nullptr;
+  node_forces_model_ = &model();
+  node_forces_residual_.resize(3 * model().node_count());
 }
 
 Eigen::Vector3d LiveModel::ForceAtNode(int node, const std::optional<Eigen::Vector3d>& uniform_flow,
                                        const std::vector<std::pair<double, double>>& depth_factor) {
   const model::Model& m = model();
   if (node < 1 || node > m.node_count()) return Eigen::Vector3d::Zero();
-  if (!force_problem_ || force_model_ != &m || force_r_.size() != state_.positions.size()) {
-    RebuildForceProblem();
+  if (!node_forces_ || node_forces_model_ != &m || node_forces_residual_.size() != state_.positions.size()) {
+    RebuildNodeForces();
   }
-  if (!force_problem_) return Eigen::Vector3d::Zero();
+  if (!node_forces_) return Eigen::Vector3d::Zero();
   for (int e = 0; e < m.element_count(); ++e) {
-    force_problem_->SetUnstretchedLength(e, std::max(state_.unstretched_lengths[e], 1e-12));
-    force_problem_->SetActive(e, state_.active[static_cast<std::size_t>(e)]);
+    node_forces_->SetUnstretchedLength(e, std::max(state_.unstretched_lengths[e], 1e-12));
+    node_forces_->SetActive(e, state_.active[static_cast<std::size_t>(e)]);
   }
   if (uniform_flow) {
     const Eigen::Vector3d u = *uniform_flow;
-    force_problem_->SetFlowOverride([this, u, depth_factor](const Eigen::Vector3d& x, double) {
+    node_forces_->SetFlowOverride([this, u, depth_factor](const Eigen::Vector3d& x, double) {
       double f = 1.0;
       if (!depth_factor.empty()) {
         const double d = DepthOf(x);
@@ -455,15 +472,15 @@ Eigen::Vector3d LiveModel::ForceAtNode(int node, const std::optional<Eigen::Vect
       return Eigen::Vector3d(f * u);
     });
   } else {
-    force_problem_->SetFlowOverride(nullptr);
+    node_forces_->SetFlowOverride(nullptr);
   }
-  force_problem_->SetKinematics(&state_.velocities, state_.time);
+  node_forces_->SetKinematics(&state_.velocities, state_.time);
   solve::LoadFactors factors;
-  if (!force_problem_->TimeFactors(state_.time, &factors)) return Eigen::Vector3d::Zero();
-  if (!force_problem_->Residual(factors, state_.positions, &force_r_)) {
+  if (!node_forces_->TimeFactors(state_.time, &factors)) return Eigen::Vector3d::Zero();
+  if (!node_forces_->Residual(factors, state_.positions, &node_forces_residual_)) {
     return Eigen::Vector3d::Zero();
   }
-  return force_r_.segment<3>(3 * (node - 1));
+  return node_forces_residual_.segment<3>(3 * (node - 1));
 }
 
 double LiveModel::DepthOf(const Eigen::Vector3d& p) const {

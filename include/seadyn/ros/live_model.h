@@ -178,7 +178,7 @@ class LiveModel {
  private:
   LiveModel() = default;
   bool StartStepper(std::vector<std::string>* messages);
-  void RebuildForceProblem();
+  void RebuildNodeForces();
 
   LiveOptions options_;
   std::shared_ptr<const model::Model> deck_model_;  ///< as built from the deck
@@ -194,10 +194,11 @@ class LiveModel {
   int payout_count_ = 0;
   std::vector<std::string> startup_messages_;
   std::optional<deck::Sao> deck_check_;
-  // The force model for ForceAtNode (rebuilt when the stepper's model changes).
-  std::unique_ptr<solve::ForceModel> force_problem_;
-  const model::Model* force_model_ = nullptr;
-  Eigen::VectorXd force_r_;
+  // ForceAtNode's force model, the model it was built for (rebuilt when the stepper's model
+  // changes) and its residual.
+  std::unique_ptr<solve::ForceModel> node_forces_;
+  const model::Model* node_forces_model_ = nullptr;
+  Eigen::VectorXd node_forces_residual_;
 };
 
 }  // namespace seadyn::rosnode
