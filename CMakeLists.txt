@@ -150,6 +150,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/deck/user_records_test.cc
   test/model/builder_test.cc
   test/model/environment_test.cc
+  test/model/subanalysis_builder_test.cc
   test/solve/force_model_test.cc
   test/solve/sparse_solver_test.cc
   test/solve/static_solver_test.cc

@@ -16,8 +16,6 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-std::string Num(int n) { return std::to_string(n); }
-
 /// DIM's estimate: the corrector's contraction β h² ω² + γ h ζ at most this, and the step at
 /// most this fraction of the Newmark stability limit.
 constexpr double kContraction = 0.5;
