@@ -347,19 +347,20 @@ void StepContext::AddMaterialDamping(double h, const VectorXd& xs, const VectorX
 
 void StepContext::AddRayleighDamping(const VectorXd& vs, VectorXd* out, bool rayleigh_k) {
   const DofMap& dofs = problem->dofs();
-  if (options.dalpha != 0.0) {
+  if (options.mass_damping != 0.0) {
     if (!block_mass) {
-      for (int c : dofs.free_components()) (*out)[c] -= options.dalpha * mass.diagonal[c] * vs[c];
+      for (int c : dofs.free_components())
+        (*out)[c] -= options.mass_damping * mass.diagonal[c] * vs[c];
     } else {
       for (int c : dofs.free_components()) {
         const int i = c / 3, j = c % 3;
-        (*out)[c] -= options.dalpha * mass.blocks[i].row(j).dot(vs.segment<3>(3 * i));
+        (*out)[c] -= options.mass_damping * mass.blocks[i].row(j).dot(vs.segment<3>(3 * i));
       }
     }
   }
-  if (options.dbeta != 0.0 && rayleigh_k && k_valid) {
+  if (options.stiffness_damping != 0.0 && rayleigh_k && k_valid) {
     SymmetricProduct(k, vs, &kv);
-    for (int c : dofs.free_components()) (*out)[c] -= options.dbeta * kv[c];
+    for (int c : dofs.free_components()) (*out)[c] -= options.stiffness_damping * kv[c];
   }
 }
 
@@ -502,7 +503,8 @@ bool StepContext::EstimateStep(const model::State& state, double factor, double*
     const double m = mass.diagonal[c];
     if (!(m > 0.0)) continue;
     omega2 = std::max(omega2, sums[c] / m);
-    zeta = std::max(zeta, (cd[c] + rhs[c] + options.dbeta * sums[c]) / m + options.dalpha);
+    zeta = std::max(
+        zeta, (cd[c] + rhs[c] + options.stiffness_damping * sums[c]) / m + options.mass_damping);
   }
   const double beta = options.beta, gamma = options.gamma;
   double h = std::numeric_limits<double>::infinity();
@@ -530,7 +532,7 @@ bool StepContext::StartAccelerations(model::State* state) {
   a0 = a;
   StoreStartLengths(x);
   SetPrescribed(state->time, 0.0);
-  if (options.dbeta != 0.0 && !TangentAt(x)) return false;
+  if (options.stiffness_damping != 0.0 && !TangentAt(x)) return false;
   if (!Forces(state->time, 0.0, x, v, &f, true)) return false;
   ApplyMinv(f, &a);
   f_prev = f;

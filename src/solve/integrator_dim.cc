@@ -24,7 +24,7 @@ class DimIntegrator final : public Integrator {
 TrialOutcome DimIntegrator::Try(const TrialStep& step, StepContext* context, StepReport* report,
                                 TrialNorms* norms) {
   StepContext& c = *context;
-  if (c.options.dbeta != 0.0 && !c.TangentAt(c.x0)) return TrialOutcome::kFailed;
+  if (c.options.stiffness_damping != 0.0 && !c.TangentAt(c.x0)) return TrialOutcome::kFailed;
   const double h = step.h;
   const double bh2 = c.options.beta * h * h, gh = c.options.gamma * h;
   const DofMap& dofs = c.problem->dofs();
@@ -72,7 +72,7 @@ TrialOutcome DimIntegrator::Try(const TrialStep& step, StepContext* context, Ste
     increases = dn > prev ? increases + 1 : 0;
     if (increases >= kDivergeIncreases) return TrialOutcome::kDiverged;  // (c)
     prev = dn;
-    if (it >= c.options.lmiter) return TrialOutcome::kDiverged;  // (e)
+    if (it >= c.options.iteration_limit) return TrialOutcome::kDiverged;  // (e)
   }
 }
 

@@ -72,7 +72,7 @@ bool NewmarkIntegrator::Begin(double h, double t1, bool refactor, StepContext* c
   c.Predict(h);
   c.FromAccelerations(h);
   // Tangent at the predictor (also the Rayleigh K of the step).
-  if ((refactor || c.options.dbeta != 0.0) && !c.TangentAt(c.x)) {
+  if ((refactor || c.options.stiffness_damping != 0.0) && !c.TangentAt(c.x)) {
     *stop = TrialOutcome::kFailed;
     return false;
   }
@@ -92,8 +92,8 @@ bool NewmarkIntegrator::AssembleEffective(double h, StepContext* context) {
   const DynamicOptions& o = ctx.options;
   const double w = 1.0 + o.alpha;
   const double cfac = o.gamma / (o.beta * h);
-  const double kscale = w * (1.0 + cfac * o.dbeta);
-  const double mscale = 1.0 / (o.beta * h * h) + w * cfac * o.dalpha;
+  const double kscale = w * (1.0 + cfac * o.stiffness_damping);
+  const double mscale = 1.0 / (o.beta * h * h) + w * cfac * o.mass_damping;
   const int nnz = static_cast<int>(ctx.k.nonZeros());
   const double* kv = ctx.k.valuePtr();
   double* ev = keff_.valuePtr();

@@ -49,7 +49,7 @@ TrialOutcome NewmarkIteratedIntegrator::Try(const TrialStep& step, StepContext* 
         report->residual = norms->last;
         return TrialOutcome::kConverged;
       }
-      if (it > o.lmiter) return TrialOutcome::kDiverged;  // (e)
+      if (it > o.iteration_limit) return TrialOutcome::kDiverged;  // (e)
     }
     if (!solver_->Solve(c.rhs, &c.delta)) return TrialOutcome::kDiverged;
     ++report->iterations;

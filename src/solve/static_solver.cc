@@ -127,22 +127,22 @@ StaticOptions StaticOptions::FromSubanalysis(const model::Subanalysis& sub) {
   o.dbeta = s.dbeta.value_or(vr_default);
   if (s.given) {
     if (s.numerical_damping) {
-      o.dmu = *s.numerical_damping;
-      o.dmu_given = true;
+      o.numerical_damping = *s.numerical_damping;
+      o.numerical_damping_given = true;
     }
     o.residual_tolerance = s.residual_tolerance;
     o.residual_norm = s.residual_norm;
     o.displacement_tolerance = s.displacement_tolerance;
     o.displacement_norm = s.displacement_norm;
     o.search_factor = s.search_factor;
-    o.parmt = s.parmt;
+    o.extrapolation = s.parmt;
     o.step_growth = s.step_growth;
     o.good_steps_before_growth = s.good_steps_before_growth;
-    o.lmiter = s.iteration_limit;
-    o.konvrt = s.divergence_trials;
+    o.iteration_limit = s.iteration_limit;
+    o.divergence_trials = s.divergence_trials;
     o.kt_update_steps = s.kt_update_steps;
     o.kt_alternating_trials = s.kt_alternating_trials;
-    o.nup = std::max(s.nup, 0);
+    o.drag_corrections = std::max(s.nup, 0);
   }
   o.steps = std::max(sub.steps.steps, 1);
   o.startup_substeps = sub.steps.startup_substeps;
@@ -161,8 +161,12 @@ bool StaticOptions::IsValid(std::string* why) const {
   if (!(std::isfinite(displacement_tolerance) && displacement_tolerance >= 0.0)) {
     return fail("DERR must be a finite number, got " + common::FormatG(displacement_tolerance));
   }
-  if (lmiter < 1) return fail("LMITER must be at least 1, got " + std::to_string(lmiter));
-  if (konvrt < 0) return fail("KONVRT must be 0 or more, got " + std::to_string(konvrt));
+  if (iteration_limit < 1) {
+    return fail("LMITER must be at least 1, got " + std::to_string(iteration_limit));
+  }
+  if (divergence_trials < 0) {
+    return fail("KONVRT must be 0 or more, got " + std::to_string(divergence_trials));
+  }
   if (steps < 1) return fail("JSTEPR must be at least 1, got " + std::to_string(steps));
   return true;
 }
@@ -408,7 +412,7 @@ class StaticRun {
         return StepOutcome::kDiverged;
       }
       // NUP > 0: defect correction for the drag's position derivative (StaticOptions::nup).
-      for (int sweep = 0; sweep < o_.nup; ++sweep) {
+      for (int sweep = 0; sweep < o_.drag_corrections; ++sweep) {
         p_.DragStiffnessProduct(delta_, &trial_);
         for (int c : dofs->free_components()) trial_[c] = r_[c] - trial_[c];
         FreeOnly(*dofs, trial_, &rhs_);
@@ -485,7 +489,7 @@ class StaticRun {
         increases = 0;
       }
       if (rnorm > kDivergenceGrowth * std::max(rnorm_start, o_.residual_tolerance) ||
-          increases >= kRepeatedIncreases || kount >= o_.lmiter) {
+          increases >= kRepeatedIncreases || kount >= o_.iteration_limit) {
         NormMessage(prev_rnorm, prev_dnorm, rnorm, dnorm, kount);
         last_r_ = rnorm;
         last_d_ = dnorm;
@@ -563,7 +567,7 @@ class StaticRun {
   }
 
   void Mnr() {
-    damping_ = o_.dmu;
+    damping_ = o_.numerical_damping;
     const double lambda0 = p_.start_load_factor();
     double lambda = lambda0;
     lambda_final_ = lambda0;
@@ -581,8 +585,8 @@ class StaticRun {
       const bool fresh = step == 0 || retry || o_.kt_update_steps <= 1 ||
                          steps_since_tangent_ >= o_.kt_update_steps;
       double extrapolation = 0.0;
-      if (step > 0 && o_.parmt != 0.0 && last_size > 0.0) {
-        extrapolation = o_.parmt * size / last_size;
+      if (step > 0 && o_.extrapolation != 0.0 && last_size > 0.0) {
+        extrapolation = o_.extrapolation * size / last_size;
       }
       p_.SaveLimits();
       const StepOutcome out = MnrStep(target, first, fresh, extrapolation);
@@ -597,7 +601,7 @@ class StaticRun {
         retry = false;
         // The ladder's damping holds for the step it was raised in (and the factorisation
         // made with it until the next tangent update).
-        damping_ = o_.dmu;
+        damping_ = o_.numerical_damping;
         if (lambda < 1.0 && output_.Due(lambda)) AppendFrame(p_, lambda, x_, r_, &result_.frames);
         if (lambda < 1.0 && schedule_.size() < schedule_.nominal() * (1.0 - 1e-12)) {
           ++good;
@@ -613,7 +617,7 @@ class StaticRun {
       // Failure: restore the last converged state and reduce the step size.
       p_.RestoreLimits();
       x_ = x_old_;
-      if (reductions >= o_.konvrt) {
+      if (reductions >= o_.divergence_trials) {
         Message("DIVERGENCE ON STEP " + Num(step + 1) + " AT " + Real(target));
         failed_ = true;
         lambda_final_ = lambda;
@@ -660,7 +664,7 @@ class StaticRun {
   }
 
   void Linear(bool rfb) {
-    damping_ = o_.dmu;
+    damping_ = o_.numerical_damping;
     std::string why;
     double lambda = p_.start_load_factor();
     lambda_final_ = lambda;

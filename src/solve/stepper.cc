@@ -73,12 +73,12 @@ DynamicOptions DynamicOptions::FromSubanalysis(const model::Subanalysis& sub) {
     o.displacement_norm = s.displacement_norm;
     o.residual_tolerance = s.residual_tolerance;
     o.residual_norm = s.residual_norm;
-    o.dalpha = s.dalpha.value_or(0.0);
-    o.dbeta = s.dbeta.value_or(0.0);
+    o.mass_damping = s.dalpha.value_or(0.0);
+    o.stiffness_damping = s.dbeta.value_or(0.0);
     o.step_growth = s.step_growth;
     o.good_steps_before_growth = s.good_steps_before_growth;
-    o.lmiter = s.iteration_limit;
-    o.konvrt = s.divergence_trials;
+    o.iteration_limit = s.iteration_limit;
+    o.divergence_trials = s.divergence_trials;
     if (sub.method == model::SolutionMethod::kRfb) {
       o.method = DynamicMethod::kNewmarkRfb;
       if (s.iteration_limit_given && s.iteration_limit > 1) {
@@ -110,8 +110,10 @@ bool DynamicOptions::IsValid(std::string* why) const {
   if (!std::isfinite(dt) || !std::isfinite(dt_scale) || dt_scale <= 0.0) {
     return fail("DT must be finite (and -A with A > 0), got " + Real(dt > 0 ? dt : -dt_scale));
   }
-  if (lmiter < 1) return fail("LMITER must be at least 1, got " + Num(lmiter));
-  if (konvrt < 0) return fail("KONVRT must not be negative, got " + Num(konvrt));
+  if (iteration_limit < 1) return fail("LMITER must be at least 1, got " + Num(iteration_limit));
+  if (divergence_trials < 0) {
+    return fail("KONVRT must not be negative, got " + Num(divergence_trials));
+  }
   if (!(displacement_tolerance > 0.0 && std::isfinite(displacement_tolerance))) {
     return fail("DERR must not be 0, got " + Real(displacement_tolerance));
   }
@@ -341,7 +343,7 @@ bool Stepper::Impl::Rebuild(const model::State& state, const DynamicContext& con
   x = state.positions;
   v = state.velocities;
   if (state.accelerations.size() == n) a = state.accelerations;
-  if (options.dbeta != 0.0 && !TangentAt(x)) return false;
+  if (options.stiffness_damping != 0.0 && !TangentAt(x)) return false;
   if (!Forces(state.time, 0.0, x, v, &f, true)) {
     failure->status = SolveStatus::kFailed;
     failure->messages.push_back(label + ": " + why);
@@ -407,7 +409,8 @@ bool Stepper::Impl::ReduceStep(TrialOutcome out, double h, double t0, const Tria
                              Num(steps + 1) + " WITH A TIME INCREMENT OF " + Real(h) +
                              " LAST TWO NORMS " + Real(norms.previous) + " " + Real(norms.last) +
                              " KOUNT = " + Num(norms.kount));
-  if (options.step_growth == model::StepGrowth::kForced || *reductions >= options.konvrt) {
+  if (options.step_growth == model::StepGrowth::kForced ||
+      *reductions >= options.divergence_trials) {
     report->status = SolveStatus::kFailed;
     report->messages.push_back(NotConverging(t0 + h, h, norms));
     return false;

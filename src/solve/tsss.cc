@@ -362,7 +362,7 @@ class TsssRun {
         increases = 0;
       }
       if (rnorm > kDivergenceGrowth * std::max(rnorm_start, options_.residual_tolerance) ||
-          increases >= kRepeatedIncreases || kount >= options_.lmiter) {
+          increases >= kRepeatedIncreases || kount >= options_.iteration_limit) {
         NormMessage(prev_rnorm, prev_dnorm, rnorm, dnorm, kount);
         return false;
       }
@@ -649,7 +649,7 @@ class TsssRun {
   }
 
   void Loop() {
-    damping_ = options_.dmu;
+    damping_ = options_.numerical_damping;
     int reductions = 0;
     int good = 0;
     bool first = !context_.continuation;
@@ -667,7 +667,7 @@ class TsssRun {
         ++result_.steps;
         first = false;
         reductions = 0;
-        damping_ = options_.dmu;
+        damping_ = options_.numerical_damping;
         const bool at_end = t_ >= tmax_;
         if (!at_end) {
           bool due = false;
@@ -701,7 +701,7 @@ class TsssRun {
         failed_ = true;
         return;
       }
-      if (reductions >= options_.konvrt) {
+      if (reductions >= options_.divergence_trials) {
         Message("DIVERGENCE ON STEP " + Num(result_.steps + 1) + " AT T = " + Real(t1));
         failed_ = true;
         return;

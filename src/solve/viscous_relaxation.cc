@@ -164,14 +164,15 @@ bool CheckOptions(const ForceModel& problem, const StaticOptions& options, doubl
                     Num(step),
                 summary);
   }
-  if (options.dmu_given && (!(options.dmu >= 0.0) || !std::isfinite(options.dmu))) {
-    return Fail(
-        where + "word 3 (DMU): the VR damping must not be negative, found " + Num(options.dmu),
-        summary);
+  if (options.numerical_damping_given &&
+      (!(options.numerical_damping >= 0.0) || !std::isfinite(options.numerical_damping))) {
+    return Fail(where + "word 3 (DMU): the VR damping must not be negative, found " +
+                    Num(options.numerical_damping),
+                summary);
   }
-  if (options.lmiter < 1) {
+  if (options.iteration_limit < 1) {
     return Fail(where + "word 13 (LMITER): the iteration limit must be positive, found " +
-                    std::to_string(options.lmiter),
+                    std::to_string(options.iteration_limit),
                 summary);
   }
   return true;
@@ -259,10 +260,12 @@ ViscousRelaxation::ViscousRelaxation(ForceModel& problem, const StaticOptions& o
       vrs_(options.method == SolutionMethod::kVrs),
       alpha_(options.dalpha == 0.0 ? 1.0 : options.dalpha),
       h_(options.dbeta == 0.0 ? 1.0 : options.dbeta),
-      mu_(options.dmu_given && options.dmu != 0.0 ? options.dmu : kVrDefaultDamping),
+      mu_(options.numerical_damping_given && options.numerical_damping != 0.0
+              ? options.numerical_damping
+              : kVrDefaultDamping),
       rerr_(options.residual_tolerance),
       derr_(options.displacement_tolerance),
-      konvrt_(std::max(options.konvrt, 0)),
+      konvrt_(std::max(options.divergence_trials, 0)),
       model_(problem.model()),
       start_(problem.start_state()),
       n_(problem.component_count()),
@@ -362,7 +365,8 @@ void ViscousRelaxation::InitIteration() {
   first_step_ = lambda0_ == 0.0;
   output_.set_last(lambda0_);
   limit_cap_ = 2 * static_cast<int>(model_.limit_locations.size()) + 4;
-  trace_.iterations.reserve(static_cast<std::size_t>(options_.lmiter) + schedule_.size() + 16);
+  trace_.iterations.reserve(static_cast<std::size_t>(options_.iteration_limit) + schedule_.size() +
+                            16);
 }
 
 bool ViscousRelaxation::Reject(VrIteration* it, VrEvent event) {
@@ -403,8 +407,8 @@ ViscousRelaxation::Next ViscousRelaxation::Iterate() {
   const bool full = target >= 1.0;
   const int step = trace_.accepted_steps + 1;
   if (full) {
-    if (trace_.full_load_steps >= options_.lmiter) {
-      summary_.messages.push_back("VR ITERATION LIMIT " + std::to_string(options_.lmiter) +
+    if (trace_.full_load_steps >= options_.iteration_limit) {
+      summary_.messages.push_back("VR ITERATION LIMIT " + std::to_string(options_.iteration_limit) +
                                   " REACHED ON STEP " + std::to_string(step) + ", RESIDUAL NORM " +
                                   Num(last_residual_) + " VELOCITY NORM " + Num(last_velocity_));
       return Next::kFailed;

@@ -972,7 +972,7 @@ TEST(PayoutDynamicsTest, TensionIsSmoothAcrossTheMitoses) {
   ASSERT_FALSE(dead.summary.failed()) << JoinLines(dead.summary.messages);
   model::State state = dead.state;
   DynamicOptions options = DynamicOptionsOf(c->sao(1)).WithMethod(DynamicMethod::kNewmarkIterated);
-  options.dalpha = 0.2;  // light mass-proportional damping of the start transient
+  options.mass_damping = 0.2;  // light mass-proportional damping of the start transient
   if (std::getenv("PAYOUT_DT") != nullptr) options.dt = std::atof(std::getenv("PAYOUT_DT"));
   DynamicContext dctx;
   Summary failure;
@@ -1062,7 +1062,7 @@ TEST(PayoutDynamicsTest, PaidOutLengthIsRateTimesTime) {
     SCOPED_TRACE(std::string(ToString(method)));
     model::State state = dead.state;
     DynamicOptions options = DynamicOptionsOf(c->sao(1)).WithMethod(method);
-    options.dalpha = 0.2;
+    options.mass_damping = 0.2;
     options.step_growth = model::StepGrowth::kNone;  // the steps stay on the 0.01 s grid
     DynamicContext dctx;
     Summary failure;

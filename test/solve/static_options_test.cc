@@ -290,10 +290,10 @@ TEST(StaticOptionsDecoding, IsValidNamesTheWord) {
   StaticOptions o;
   std::string why;
   EXPECT_TRUE(o.IsValid(&why));
-  o.lmiter = -3;
+  o.iteration_limit = -3;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_EQ(why, "LMITER must be at least 1, got -3");
-  o.lmiter = 200;
+  o.iteration_limit = 200;
   o.residual_tolerance = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_EQ(why, "RERR must be a finite number, got nan");

@@ -44,8 +44,9 @@ using model::StepGrowth;
 
 struct StaticOptions {
   model::SolutionMethod method = model::SolutionMethod::kMnr;
-  double dmu = 0.0;  ///< DMU (none when not given; VR methods pick their own default)
-  bool dmu_given = false;
+  /// DMU (SOLU word 3): numerical damping (none when not given; VR picks its own default).
+  double numerical_damping = 0.0;
+  bool numerical_damping_given = false;
   double residual_tolerance = 0.001;  ///< |RERR| (SOLU word 4)
   ResidualNormForm residual_norm = ResidualNormForm::kRelativeToMaxTension;  ///< sign of RERR
   double displacement_tolerance = 0.001;                                ///< |DERR| (SOLU word 5)
@@ -53,11 +54,11 @@ struct StaticOptions {
   double dalpha = 0.0;  ///< DALPHA with its default for the method (1.0 for VR)
   double dbeta = 0.0;   ///< DBETA with its default for the method (1.0 for VR)
   double search_factor = 0.0;
-  double parmt = 0.5;
+  double extrapolation = 0.5;  ///< PARMT (word 9): MNR's extrapolation of the next step
   StepGrowth step_growth = StepGrowth::kAfterGoodSteps;  ///< JMPDT's sign
   int good_steps_before_growth = 2;                      ///< JMPDT when > 0
-  int lmiter = 200;
-  int konvrt = 3;
+  int iteration_limit = 200;                             ///< LMITER (word 13)
+  int divergence_trials = 3;  ///< KONVRT (word 14): trials before a divergence abort
   int kt_update_steps = 5;
   int kt_alternating_trials = 2;
   int steps = 1;             ///< JSTEPR
@@ -68,7 +69,7 @@ struct StaticOptions {
   /// K_T): n defect-correction sweeps δ ← K̃⁻¹(R − K_d δ), K_d = −∂(drag)/∂x
   /// (ForceModel::DragStiffnessProduct), with the factorised K̃; they converge when the
   /// spectral radius of K̃⁻¹K_d is below 1 (towed body of 8.1: about 0.27). 0: none (default).
-  int nup = 0;
+  int drag_corrections = 0;
 
   /// From a DEAD, LIVE or TSSS subanalysis (SOLU, STEP, OUTP).
   static StaticOptions FromSubanalysis(const model::Subanalysis& sub);

@@ -68,16 +68,16 @@ struct DynamicOptions {
   double residual_tolerance = 0.001;
   /// RERR's sign: > 0 RNORM / T_max, < 0 the RMS (F).
   model::ResidualNormForm residual_norm = model::ResidualNormForm::kRelativeToMaxTension;
-  double dalpha = 0.0;  ///< DALPHA (1/T)
-  double dbeta = 0.0;   ///< DBETA (T)
+  double mass_damping = 0.0;       ///< DALPHA (SOLU word 6, 1/T): Rayleigh damping α M
+  double stiffness_damping = 0.0;  ///< DBETA (SOLU word 7, T): Rayleigh damping β K
   /// JMPDT (SOLU word 12): the step forced (< 0), never grown (0), or doubled after n good
   /// steps (n > 0, good_steps_before_growth).
   model::StepGrowth step_growth = model::StepGrowth::kAfterGoodSteps;
   int good_steps_before_growth = 2;
-  int lmiter = 200;      ///< LMITER
-  int konvrt = 3;        ///< KONVRT
-  MassOptions mass;      ///< lumped diagonal with added mass by default
-  PayoutOptions payout;  ///< the PAYO ends' options (solve/payout.h)
+  int iteration_limit = 200;  ///< LMITER (SOLU word 13)
+  int divergence_trials = 3;  ///< KONVRT (SOLU word 14): step reductions before a run stops
+  MassOptions mass;           ///< lumped diagonal with added mass by default
+  PayoutOptions payout;       ///< the PAYO ends' options (solve/payout.h)
 
   /// From a DYN subanalysis: SOLU DIM (default) → kDim, SOLU RFB → kNewmarkRfb, and SOLU RFB
   /// with LMITER (word 13) written and > 1 → kNewmarkIterated with that iteration limit (our
