@@ -13,11 +13,11 @@
 #include <optional>
 #include <string>
 
-#include "../sao_shims.h"
 #include "seadyn/analysis/mode.h"
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"
 #include "seadyn/model/builder.h"
+#include "seadyn/model/subanalysis_builder.h"
 
 namespace {
 
@@ -79,9 +79,16 @@ void Run(benchmark::State& st, ModeSolver solver) {
   ctx.mode_count = 20;
   ctx.solver = solver;
   const seadyn::deck::Sao& sao = l->deck.problems[0].saos[0];
+  seadyn::model::Subanalysis sub;
+  std::vector<std::string> messages;
+  if (!seadyn::model::BuildSubanalysis(l->built->model, sao, l->built->state, {}, &sub,
+                                       &messages)) {
+    st.SkipWithError(messages.empty() ? "the MODE SAO does not resolve" : messages[0].c_str());
+    return;
+  }
   ModeResult r;
   for (auto _ : st) {
-    r = seadyn::analysis::SolveModes(l->built->model, sao, ctx, l->built->state);
+    r = seadyn::analysis::SolveModes(l->built->model, sub, ctx, l->built->state);
     benchmark::DoNotOptimize(r.modes.data());
   }
   if (r.summary.failed() || r.modes.size() != 20) {
