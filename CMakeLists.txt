@@ -44,6 +44,7 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # seadyn_core: deck -> model -> physics and solvers -> results. Eigen and the standard library.
 set(SEADYN_CORE_SOURCES
+  src/common/codes.cc
   src/common/demand.cc
   src/common/format.cc
   src/common/large_memory.cc

@@ -20,8 +20,16 @@ using namespace sao_internal;  // NOLINT(build/namespaces): this file's own help
 namespace {
 
 const std::vector<std::string_view>& FlagKeys() {
-  static const std::vector<std::string_view> kKeys = {"DEAD", "LIVE", "TSSS", "DYN", "FREQ",
-                                                      "MODE", "CHEK", "END",  "NEW"};
+  // The subanalysis types in SaoFlag's order, then END and NEW.
+  static const std::vector<std::string_view> kKeys = {Keyword(SaoType::kDead),
+                                                      Keyword(SaoType::kLive),
+                                                      Keyword(SaoType::kTsss),
+                                                      Keyword(SaoType::kDyn),
+                                                      Keyword(SaoType::kFreq),
+                                                      Keyword(SaoType::kMode),
+                                                      Keyword(SaoType::kChek),
+                                                      "END",
+                                                      "NEW"};
   return kKeys;
 }
 
@@ -30,7 +38,9 @@ const std::vector<std::string_view>& FlagKeys() {
 namespace sao_internal {
 
 const std::vector<std::string_view>& MethodKeys() {
-  static const std::vector<std::string_view> kKeys = {"MNR", "SLI", "RFB", "VRS", "VRR", "DIM"};
+  static const std::vector<std::string_view> kKeys = {
+      Keyword(SolutionMethod::kMnr), Keyword(SolutionMethod::kSli), Keyword(SolutionMethod::kRfb),
+      Keyword(SolutionMethod::kVrs), Keyword(SolutionMethod::kVrr), Keyword(SolutionMethod::kDim)};
   return kKeys;
 }
 
@@ -51,27 +61,7 @@ std::optional<SaoType> ToSaoType(SaoFlag flag) {
 
 std::string_view Keyword(SaoFlag flag) { return FlagKeys()[static_cast<int>(flag)]; }
 
-std::string_view Keyword(SaoType type) { return FlagKeys()[static_cast<int>(type)]; }
-
-bool IsTimeDomain(SaoType type) { return type == SaoType::kDyn || type == SaoType::kTsss; }
-
-std::string_view Keyword(SolutionMethod method) { return MethodKeys()[static_cast<int>(method)]; }
-
-SolutionMethod DefaultMethod(SaoType type) {
-  return type == SaoType::kDyn ? SolutionMethod::kDim : SolutionMethod::kMnr;
-}
-
 Ramp RampOf(int code) { return code > 0 ? Ramp::kUp : (code < 0 ? Ramp::kDown : Ramp::kHold); }
-
-double SoluRecord::DAlpha(SolutionMethod m) const {
-  if (dalpha) return *dalpha;
-  return (m == SolutionMethod::kVrs || m == SolutionMethod::kVrr) ? 1.0 : 0.0;
-}
-
-double SoluRecord::DBeta(SolutionMethod m) const {
-  if (dbeta) return *dbeta;
-  return (m == SolutionMethod::kVrs || m == SolutionMethod::kVrr) ? 1.0 : 0.0;
-}
 
 // ---------------------------------------------------------------------------------------------
 // The record table

@@ -135,8 +135,8 @@ SubanalysisReader::SubanalysisReader(const Model& model, const deck::Sao& sao, c
   sub_ = Subanalysis{};
   sub_.type = sao.type;
   sub_.method = sao.method;
-  sub_.label =
-      context.label.empty() ? std::string(SaoKeyword(sao.type)) + " subanalysis" : context.label;
+  sub_.label = context.label.empty() ? std::string(common::Keyword(sao.type)) + " subanalysis"
+                                     : context.label;
   ReadOptions();
 }
 

@@ -264,7 +264,7 @@ class StaticRun {
         Linear(o_.method == SolutionMethod::kRfb);
         break;
       default:
-        Message(p_.label() + ": method " + std::string(model::MethodKeyword(o_.method)) +
+        Message(p_.label() + ": method " + std::string(common::Keyword(o_.method)) +
                 " is not a static method of this solver");
         failed_ = true;
         break;

@@ -114,7 +114,7 @@ class TsssRun {
     options_ = StaticOptions::FromSubanalysis(sub_);
     if (sub_.method != model::SolutionMethod::kMnr) {
       Message(label_ + ", SOLU record, word 2 (SOPTN): TSSS solves each step by MNR (" +
-              std::string(model::MethodKeyword(sub_.method)) + " is not used)");
+              std::string(common::Keyword(sub_.method)) + " is not used)");
     }
     if (!sub_.payout_ends.empty()) own_model_ = std::make_unique<model::Model>(input_model_);
     StaticContext pctx = context_;

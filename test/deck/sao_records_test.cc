@@ -419,9 +419,6 @@ TEST(SaoRecordsSolu, DefaultsAndExamples) {
   EXPECT_DOUBLE_EQ(s.solu->derr, 0.001);
   EXPECT_EQ(s.solu->dalpha, std::nullopt);
   EXPECT_EQ(s.solu->dbeta, std::nullopt);
-  EXPECT_DOUBLE_EQ(s.solu->DAlpha(SolutionMethod::kMnr), 0.0);
-  EXPECT_DOUBLE_EQ(s.solu->DAlpha(SolutionMethod::kVrr), 1.0);
-  EXPECT_DOUBLE_EQ(s.solu->DBeta(SolutionMethod::kVrs), 1.0);
   EXPECT_DOUBLE_EQ(s.solu->search_factor, 0.0);
   EXPECT_DOUBLE_EQ(s.solu->parmt, 0.5);
   EXPECT_DOUBLE_EQ(s.solu->ceps, 0.0001);
@@ -462,7 +459,6 @@ TEST(SaoRecordsSolu, AllWords) {
   EXPECT_DOUBLE_EQ(u.derr, -0.02);
   EXPECT_EQ(u.dalpha, 2.0);
   EXPECT_EQ(u.dbeta, 3.0);
-  EXPECT_DOUBLE_EQ(u.DAlpha(SolutionMethod::kVrr), 2.0);
   EXPECT_DOUBLE_EQ(u.search_factor, -1.0);
   EXPECT_DOUBLE_EQ(u.parmt, 0.7);
   EXPECT_DOUBLE_EQ(u.ceps, 0.0);  // explicit 0: no drag amplification

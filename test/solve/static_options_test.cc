@@ -284,6 +284,14 @@ TEST(StaticOptionsDecoding, SignsOfRerrDerrAndJmpdtBecomeNamedForms) {
   EXPECT_EQ(o.good_steps_before_growth, 4);
   sao.solu->jmpdt = 0;
   EXPECT_EQ(StaticOptionsOf(sao).step_growth, StepGrowth::kNone);
+  // DALPHA and DBETA not given: 1 for the viscous relaxation methods, 0 for MNR; as written
+  // otherwise.
+  EXPECT_EQ(StaticOptionsOf(sao).dalpha, 0.0);
+  sao.method = deck::SolutionMethod::kVrr;
+  EXPECT_EQ(StaticOptionsOf(sao).dalpha, 1.0);
+  EXPECT_EQ(StaticOptionsOf(sao).dbeta, 1.0);
+  sao.solu->dalpha = 2.0;
+  EXPECT_EQ(StaticOptionsOf(sao).dalpha, 2.0);
 }
 
 TEST(StaticOptionsDecoding, IsValidNamesTheWord) {

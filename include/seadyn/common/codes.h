@@ -6,6 +6,8 @@
 /// motion codes (MOVE MC) and static variation codes. `deck/` reads them, `model/` and the
 /// solvers use them; the deck's names (deck::ElementKind, ...) are these types.
 
+#include <string_view>
+
 namespace seadyn::common {
 
 // Problem definition (section 6)
@@ -84,6 +86,15 @@ enum class SolutionMethod {
   kVrr,  ///< viscous relaxation with residual check, static
   kDim,  ///< direct iteration method, dynamic only (default for DYN)
 };
+
+/// "DEAD", "LIVE", "TSSS", "DYN", "FREQ", "MODE", "CHEK".
+std::string_view Keyword(SaoType type);
+/// "MNR", "SLI", "RFB", "VRS", "VRR", "DIM".
+std::string_view Keyword(SolutionMethod method);
+/// MNR, or DIM for DYN.
+SolutionMethod DefaultMethod(SaoType type);
+/// True for DYN and TSSS (the time-domain subanalyses, driven by TIME).
+bool IsTimeDomain(SaoType type);
 
 /// FIX word 2 (ICODE), section 7.1.2 note 2; kFree is what a FREE record places (7.1.3).
 enum class FixCode {

@@ -53,22 +53,17 @@ std::optional<SaoFlag> MatchSaoFlag(std::string_view word);
 /// The subanalysis type a flag starts, or nullopt for END and NEW.
 std::optional<SaoType> ToSaoType(SaoFlag flag);
 
-/// "DEAD", "LIVE", "TSSS", "DYN", "FREQ", "MODE", "CHEK".
-std::string_view Keyword(SaoType type);
+using common::Keyword;  // "DEAD", ... for a SaoType; "MNR", ... for a SolutionMethod
 /// As Keyword(SaoType), plus "END" and "NEW".
 std::string_view Keyword(SaoFlag flag);
 
-/// True for DYN and TSSS (the time-domain subanalyses, driven by TIME).
-bool IsTimeDomain(SaoType type);
+using common::IsTimeDomain;
 
 // ---------------------------------------------------------------------------------------------
 // Codes
 
+using common::DefaultMethod;
 using common::SolutionMethod;
-/// "MNR", "SLI", "RFB", "VRS", "VRR", "DIM".
-std::string_view Keyword(SolutionMethod method);
-/// MNR, or DIM for DYN.
-SolutionMethod DefaultMethod(SaoType type);
 
 using common::FixCode;
 
@@ -227,10 +222,12 @@ struct SoluRecord {
   double rerr = 0.001;  ///< RERR, word 4: residual norm bound; the sign selects the norm
   double derr = 0.001;  ///< DERR, word 5: displacement norm bound; the sign selects the norm
   /// DALPHA, word 6: DYN mass-proportional damping (default 0); VR alpha integration parameter
-  /// (default 1.0); MNR ship angle damping (default 0). nullopt = not given; see DAlpha().
+  /// (default 1.0); MNR ship angle damping (default 0). nullopt = not given (the solver takes the
+  /// default).
   std::optional<double> dalpha;
   /// DBETA, word 7: DYN stiffness-proportional damping (default 0); VR initial pseudo-time step
-  /// (default 1.0); MNR buoy angle damping (default 0). nullopt = not given; see DBeta().
+  /// (default 1.0); MNR buoy angle damping (default 0). nullopt = not given (the solver takes the
+  /// default).
   std::optional<double> dbeta;
   double search_factor = 0.0;  ///< SRCHFC, word 8: MNR 1D search; 0 none, < 0 no checks
   double parmt = 0.5;          ///< PARMT, word 9: MNR extrapolation parameter (default 0.5)
@@ -245,11 +242,6 @@ struct SoluRecord {
   /// hundreds and above = alternating-sign trials on a step before a new K_T.
   int kt_update_steps = 5;
   int kt_alternating_trials = 2;
-
-  /// DALPHA with its default for `method` (1.0 for VRS/VRR, 0 otherwise).
-  double DAlpha(SolutionMethod m) const;
-  /// DBETA with its default for `method` (1.0 for VRS/VRR, 0 otherwise).
-  double DBeta(SolutionMethod m) const;
 };
 
 /// STEP (7.1.15): load incrementing of static solutions.

@@ -265,16 +265,11 @@ struct Subanalysis {
   ComponentChecks checks;           ///< CHEK
 
   /// DYN and TSSS: variation codes are time functions.
-  bool time_domain() const { return type == SaoType::kDyn || type == SaoType::kTsss; }
+  bool time_domain() const { return common::IsTimeDomain(type); }
 };
 
 /// An empty subanalysis of `type`: nothing but the type, its default method and its label
 /// ("DYN subanalysis"), for solvers driven from code.
 Subanalysis EmptySubanalysis(SaoType type);
-
-/// "DEAD", "LIVE", "TSSS", "DYN", "FREQ", "MODE", "CHEK".
-const char* SaoKeyword(SaoType type);
-/// "MNR", "SLI", "RFB", "VRS", "VRR", "DIM".
-const char* MethodKeyword(SolutionMethod method);
 
 }  // namespace seadyn::model
