@@ -188,8 +188,12 @@ set(SEADYN_CORE_TEST_SOURCES
   test/run/golden_test.cc
   test/layering_test.cc
 )
+# The repository itself: in the catkin workspace the package directory is a directory of links
+# to the repository's entries (scripts/build), which std::filesystem resolves.
+get_filename_component(SEADYN_REAL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/package.xml" REALPATH)
+get_filename_component(SEADYN_REAL_SOURCE_DIR "${SEADYN_REAL_SOURCE_DIR}" DIRECTORY)
 set(SEADYN_TEST_DEFINES
-  SEADYN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  SEADYN_SOURCE_DIR="${SEADYN_REAL_SOURCE_DIR}"
   SEADYN_CLI="$<TARGET_FILE:seadyn>")
 
 if(SEADYN_CORE_ONLY)
