@@ -679,7 +679,11 @@ ProbRecord ParseProbRecord(RawRecord&& rec, Diagnostics* diags) {
     out.gravity = r.Real(7, "GRAV", kDefaultGravity);
   } else {
     out.gravity = r.Real(7, "GRAV", 0.0);
-    if (out.gravity != 0.0) r.Warning(7, "GRAV", "ignored: IDIR is 0 (no gravity)");
+    if (out.gravity != 0.0) {
+      r.Warning(7, "GRAV",
+                "IDIR is 0, so no weight acts; GRAV only turns the weights into masses "
+                "(mass = weight / GRAV)");
+    }
   }
   out.ship_file = r.IntOr(8, "NSFILE", 0);
   return out;

@@ -133,8 +133,8 @@ TEST_F(ProblemRecordsTest, ProbDefaults) {
 TEST_F(ProblemRecordsTest, ProbGravityWithoutDirectionWarns) {
   const ProbRecord p = ParseProbRecord(Seq({"3", "2", "0", "", "", "", "9.81"}), &diags_);
   EXPECT_EQ(Messages(),
-            "t.sdn:7:61: warning: PROB record, word 7 (GRAV): ignored: IDIR is 0 "
-            "(no gravity)\n");
+            "t.sdn:7:61: warning: PROB record, word 7 (GRAV): IDIR is 0, so no weight acts; "
+            "GRAV only turns the weights into masses (mass = weight / GRAV)\n");
   EXPECT_FALSE(diags_.has_errors());
   EXPECT_DOUBLE_EQ(p.gravity, 9.81);
 }
