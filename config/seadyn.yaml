@@ -33,6 +33,8 @@ realtime: true           # false: step as fast as possible (stamps run ahead of 
 start_paused: false      # start paused (publishing the start-up state); see ~pause
 
 # --- inputs
+# attachments: unset, the deck's tow point (the node its DYN's first MOVE moves) follows
+#   nav_msgs/Odometry on ~tow_point/odom, held until the first message.
 # attachments: deck nodes that follow a vehicle. Each: node (deck number), source (odometry,
 #   pose or tf), topic (odometry/pose) or frame (tf), optional frame (the vehicle frame, for the
 #   wrench), link (a link of robot_description hanging from that frame by fixed joints; its

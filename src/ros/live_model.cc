@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "seadyn/common/text.h"
+#include "seadyn/deck/reader.h"
 #include "seadyn/deck/tokenizer.h"
 #include "seadyn/model/subanalysis_builder.h"
 #include "seadyn/run/check.h"
@@ -140,6 +141,17 @@ bool ParseSolverChoice(const std::string& word, SolverChoice* choice) {
     return false;
   }
   return true;
+}
+
+int DeckTowNode(const std::string& deck_text) {
+  deck::Diagnostics diags("<deck>");
+  const deck::Deck d = deck::ReadDeck(deck_text, &diags);
+  if (diags.has_errors() || d.problems.empty()) return 0;
+  for (const deck::Sao& sao : d.problems.front().saos) {
+    if (sao.type != deck::SaoType::kDyn && sao.type != deck::SaoType::kTsss) continue;
+    return sao.move.empty() ? 0 : sao.move.front().node;
+  }
+  return 0;
 }
 
 LiveModel::LiveModel(LiveModel&&) noexcept = default;
@@ -440,7 +452,8 @@ Eigen::Vector3d LiveModel::ForceAtNode(int node, const std::optional<Eigen::Vect
                                        const std::vector<std::pair<double, double>>& depth_factor) {
   const model::Model& m = model();
   if (node < 1 || node > m.node_count()) return Eigen::Vector3d::Zero();
-  if (!node_forces_ || node_forces_model_ != &m || node_forces_residual_.size() != state_.positions.size()) {
+  if (!node_forces_ || node_forces_model_ != &m ||
+      node_forces_residual_.size() != state_.positions.size()) {
     RebuildNodeForces();
   }
   if (!node_forces_) return Eigen::Vector3d::Zero();

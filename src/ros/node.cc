@@ -100,6 +100,7 @@ struct SeadynNode::Impl {
         return std::nullopt;
       }
     }
+    if (!pnh.hasParam("attachments")) AttachDefaultTowPoint(text);
     StartupReport report;
     std::optional<LiveModel> live = StartLiveModel(opt, text, name, &report);
     for (const std::string& m : report.messages) ROS_INFO("seadyn_node: %s", m.c_str());
@@ -107,6 +108,23 @@ struct SeadynNode::Impl {
       for (const DeckError& e : report.errors) ROS_FATAL("seadyn_node: %s", e.text.c_str());
     }
     return live;
+  }
+
+  /// Without ~attachments: the deck's tow point (DeckTowNode) follows nav_msgs/Odometry on
+  /// ~tow_point/odom, held where the deck puts it until the first message; one line says so.
+  void AttachDefaultTowPoint(const std::string& text) {
+    const int node = DeckTowNode(text);
+    if (node <= 0) return;
+    AttachmentSpec a;
+    a.node = node;
+    a.source = AttachmentSource::kOdometry;
+    a.topic = pnh.resolveName("tow_point/odom");
+    a.offset = opt.attachment_offset;
+    opt.attachments.push_back(a);
+    ROS_INFO(
+        "seadyn_node: the tow point (deck node %d) is held until nav_msgs/Odometry arrives on "
+        "%s (or set ~attachments); its force is on %s",
+        node, a.topic.c_str(), pnh.resolveName("tow_wrench").c_str());
   }
 
   /// Runs `f` on the session's inputs under the lock.

@@ -52,6 +52,10 @@ enum class SolverChoice {
 /// only these four). False for anything else.
 bool ParseSolverChoice(const std::string& word, SolverChoice* choice);
 
+/// The deck's tow point: the node the first MOVE record of its first problem's first DYN (or
+/// TSSS) moves; 0 when there is none or the deck does not read.
+int DeckTowNode(const std::string& deck_text);
+
 struct LiveOptions {
   std::string deck_text;
   std::string deck_name = "<deck>";  ///< file name in diagnostics
