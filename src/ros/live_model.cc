@@ -436,6 +436,9 @@ void LiveModel::RebuildNodeForces() {
   context.user_models = model().user_models.get();
   deck::Sao dyn = dyn_sao_;
   dyn.type = deck::SaoType::kDyn;
+  // The forces need no payout ends (the lengths are the state's), and after a growth the PAYO
+  // records no longer fit the grown model (JPELT is not the payout element any more).
+  dyn.payo.clear();
   model::SubanalysisContext resolve;
   resolve.label = "live DYN";
   model::Subanalysis sub;

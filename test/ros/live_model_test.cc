@@ -84,6 +84,36 @@ TEST(RosLiveModel, HeldAttachmentStepsAndResets) {
   EXPECT_EQ(live->state().positions, live->startup_state().positions);
 }
 
+TEST(RosLiveModel, TheTowPointIsTheFirstMovedNodeOfTheDyn) {
+  EXPECT_EQ(DeckTowNode(Deck("towed_body_dynamic.sdn")), 11);
+  EXPECT_EQ(DeckTowNode(Deck("towed_body_approach1.sdn")), 0);  // no DYN
+  EXPECT_EQ(DeckTowNode("not a deck"), 0);
+}
+
+TEST(RosLiveModel, TheTowPointForceSurvivesAPayoutGrowth) {
+  LiveOptions o;
+  o.deck_text = Deck("towed_body_dynamic.sdn");
+  o.attached_nodes = {11};
+  o.apply_init = false;
+  StartupReport r;
+  std::optional<LiveModel> live = LiveModel::Create(o, &r);
+  ASSERT_TRUE(live);
+  solve::StepInputs in;
+  solve::StepInputs::Motion mo;
+  mo.node = 11;
+  mo.position = live->state().position(model::NodeId{11});
+  in.moved.push_back(mo);
+  in.payout_rate = {400.0};  // in/s: element 10 grows past AMAXL = 336 within 1 s
+  for (int k = 1; k <= 50 && live->model().element_count() == 10; ++k) {
+    const solve::StepReport rep = live->AdvanceTo(0.02 * k, in);
+    ASSERT_FALSE(rep.failed()) << (rep.messages.empty() ? "" : rep.messages.back());
+  }
+  ASSERT_EQ(live->model().element_count(), 11);
+  const Eigen::Vector3d f = live->ForceAtNode(11, std::nullopt, {});
+  EXPECT_TRUE(f.allFinite());
+  EXPECT_GT(f.norm(), 0.0);
+}
+
 TEST(RosLiveModel, RunStaticAgreesWithSolveStatic) {
   LiveOptions o;
   o.deck_text = Deck("towed_body_dynamic.sdn");
