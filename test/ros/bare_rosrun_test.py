@@ -42,6 +42,7 @@ class BareRosrunTest(unittest.TestCase):
         out = tempfile.TemporaryFile(mode='w+')
         err = tempfile.TemporaryFile(mode='w+')
         env = dict(os.environ, ROSCONSOLE_FORMAT='[${severity}] ${message}')
+        started = time.monotonic()
         node = subprocess.Popen(['rosrun', 'seadyn', 'seadyn_node'], stdout=out, stderr=err,
                                 env=env)
         try:
@@ -54,6 +55,8 @@ class BareRosrunTest(unittest.TestCase):
                 time.sleep(0.01)
             self.assertIn('wrench', first, 'no ~tow_wrench before any input')
             self.assertLessEqual(first['wrench'] - first['state'], WRENCH_AFTER_STATE_S)
+            print('rosrun -> first ~state %.3f s, first ~tow_wrench %.3f s'
+                  % (first['state'] - started, first['wrench'] - started))
             time.sleep(1.0)
         finally:
             node.send_signal(signal.SIGINT)
