@@ -34,7 +34,8 @@ start_paused: false      # start paused (publishing the start-up state); see ~pa
 
 # --- inputs
 # attachments: unset, the deck's tow point (the node its DYN's first MOVE moves) follows
-#   nav_msgs/Odometry on ~tow_point/odom, held until the first message.
+#   nav_msgs/Odometry on ~tow_point/odom, held until the first message, or the tf frame
+#   ~tow_point/frame when that is set (tow_point: {frame: boat}).
 # attachments: deck nodes that follow a vehicle. Each: node (deck number), source (odometry,
 #   pose or tf), topic (odometry/pose) or frame (tf), optional frame (the vehicle frame, for the
 #   wrench), link (a link of robot_description hanging from that frame by fixed joints; its

@@ -111,20 +111,24 @@ struct SeadynNode::Impl {
   }
 
   /// Without ~attachments: the deck's tow point (DeckTowNode) follows nav_msgs/Odometry on
-  /// ~tow_point/odom, held where the deck puts it until the first message; one line says so.
+  /// ~tow_point/odom, or the tf frame ~tow_point/frame when that is set, held where the deck
+  /// puts it until the first sample; one line says so.
   void AttachDefaultTowPoint(const std::string& text) {
     const int node = DeckTowNode(text);
     if (node <= 0) return;
     AttachmentSpec a;
     a.node = node;
-    a.source = AttachmentSource::kOdometry;
-    a.topic = pnh.resolveName("tow_point/odom");
     a.offset = opt.attachment_offset;
+    pnh.param<std::string>("tow_point/frame", a.frame, "");
+    a.source = a.frame.empty() ? AttachmentSource::kOdometry : AttachmentSource::kTf;
+    if (a.frame.empty()) a.topic = pnh.resolveName("tow_point/odom");
     opt.attachments.push_back(a);
+    const std::string from =
+        a.frame.empty() ? "nav_msgs/Odometry arrives on " + a.topic : "tf has frame " + a.frame;
     ROS_INFO(
-        "seadyn_node: the tow point (deck node %d) is held until nav_msgs/Odometry arrives on "
-        "%s (or set ~attachments); its force is on %s",
-        node, a.topic.c_str(), pnh.resolveName("tow_wrench").c_str());
+        "seadyn_node: the tow point (deck node %d) is held until %s (or set ~tow_point/frame or "
+        "~attachments); its force is on %s",
+        node, from.c_str(), pnh.resolveName("tow_wrench").c_str());
   }
 
   /// Runs `f` on the session's inputs under the lock.
