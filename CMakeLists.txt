@@ -189,8 +189,12 @@ set(SEADYN_CORE_TEST_SOURCES
   test/run/golden_test.cc
   test/layering_test.cc
 )
+# The repository itself: in the catkin workspace the package directory is a directory of links
+# to the repository's entries (scripts/build), which std::filesystem resolves.
+get_filename_component(SEADYN_REAL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/package.xml" REALPATH)
+get_filename_component(SEADYN_REAL_SOURCE_DIR "${SEADYN_REAL_SOURCE_DIR}" DIRECTORY)
 set(SEADYN_TEST_DEFINES
-  SEADYN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  SEADYN_SOURCE_DIR="${SEADYN_REAL_SOURCE_DIR}"
   SEADYN_CLI="$<TARGET_FILE:seadyn>")
 
 if(SEADYN_CORE_ONLY)
@@ -293,6 +297,7 @@ if(NOT SEADYN_CORE_ONLY)
     add_rostest(test/ros/latency.test DEPENDENCIES seadyn_node)
     add_rostest(test/ros/sim_time.test DEPENDENCIES seadyn_node)
     add_rostest(test/ros/failure.test DEPENDENCIES seadyn_node)
+    add_rostest(test/ros/bare_rosrun.test DEPENDENCIES seadyn_node)
   endif()
 
   install(TARGETS seadyn_ros seadyn_node seadyn_nodelet

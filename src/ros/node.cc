@@ -100,6 +100,7 @@ struct SeadynNode::Impl {
         return std::nullopt;
       }
     }
+    if (!pnh.hasParam("attachments")) AttachDefaultTowPoint(text);
     StartupReport report;
     std::optional<LiveModel> live = StartLiveModel(opt, text, name, &report);
     for (const std::string& m : report.messages) ROS_INFO("seadyn_node: %s", m.c_str());
@@ -107,6 +108,27 @@ struct SeadynNode::Impl {
       for (const DeckError& e : report.errors) ROS_FATAL("seadyn_node: %s", e.text.c_str());
     }
     return live;
+  }
+
+  /// Without ~attachments: the deck's tow point (DeckTowNode) follows nav_msgs/Odometry on
+  /// ~tow_point/odom, or the tf frame ~tow_point/frame when that is set, held where the deck
+  /// puts it until the first sample; one line says so.
+  void AttachDefaultTowPoint(const std::string& text) {
+    const int node = DeckTowNode(text);
+    if (node <= 0) return;
+    AttachmentSpec a;
+    a.node = node;
+    a.offset = opt.attachment_offset;
+    pnh.param<std::string>("tow_point/frame", a.frame, "");
+    a.source = a.frame.empty() ? AttachmentSource::kOdometry : AttachmentSource::kTf;
+    if (a.frame.empty()) a.topic = pnh.resolveName("tow_point/odom");
+    opt.attachments.push_back(a);
+    const std::string from =
+        a.frame.empty() ? "nav_msgs/Odometry arrives on " + a.topic : "tf has frame " + a.frame;
+    ROS_INFO(
+        "seadyn_node: the tow point (deck node %d) is held until %s (or set ~tow_point/frame or "
+        "~attachments); its force is on %s",
+        node, from.c_str(), pnh.resolveName("tow_wrench").c_str());
   }
 
   /// Runs `f` on the session's inputs under the lock.
