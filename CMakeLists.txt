@@ -8,6 +8,19 @@ project(seadyn LANGUAGES CXX)
 option(SEADYN_CORE_ONLY "Build only the ROS-free core, CLI and core tests (no catkin)" OFF)
 option(SEADYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SEADYN_BENCHMARKS "Build the Google Benchmark programs under test/bench" ON)
+# SEADYN_FUZZ=ON: the libFuzzer targets of test/fuzz (scripts/fuzz). Needs clang and
+# SEADYN_CORE_ONLY=ON; everything is then built with ASan + UBSan and libFuzzer's coverage.
+option(SEADYN_FUZZ "Build the libFuzzer targets under test/fuzz (clang, core only)" OFF)
+if(SEADYN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SEADYN_FUZZ needs clang (libFuzzer); the C++ compiler is "
+            "${CMAKE_CXX_COMPILER_ID} (${CMAKE_CXX_COMPILER}): configure a new build directory "
+            "with -DCMAKE_CXX_COMPILER=clang++ (scripts/fuzz does)")
+  endif()
+  if(NOT SEADYN_CORE_ONLY)
+    message(FATAL_ERROR "SEADYN_FUZZ needs SEADYN_CORE_ONLY=ON (the fuzz targets are ROS-free)")
+  endif()
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -38,6 +51,12 @@ endif()
 set(SEADYN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 if(SEADYN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SEADYN_FUZZ)
+  # The core too: fuzzer-no-link gives libFuzzer its coverage of the code under test.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -205,6 +224,19 @@ elseif(CATKIN_ENABLE_TESTING)
   target_compile_definitions(seadyn_core_tests PRIVATE ${SEADYN_TEST_DEFINES})
   target_compile_options(seadyn_core_tests PRIVATE ${SEADYN_WARNINGS})
   add_dependencies(seadyn_core_tests seadyn)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# libFuzzer targets (test/fuzz), run by scripts/fuzz. The input gate is the node's
+# (src/ros/input_gate.cc, Eigen only), compiled in here since the core build has no node.
+if(SEADYN_FUZZ)
+  foreach(target deck restart_file input_gate)
+    add_executable(${target}_fuzz test/fuzz/${target}_fuzz.cc)
+    target_link_libraries(${target}_fuzz PRIVATE seadyn_core)
+    target_compile_options(${target}_fuzz PRIVATE ${SEADYN_WARNINGS})
+    target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  target_sources(input_gate_fuzz PRIVATE src/ros/input_gate.cc)
 endif()
 
 # ---------------------------------------------------------------------------------------------

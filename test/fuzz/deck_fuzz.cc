@@ -1,0 +1,113 @@
+// libFuzzer target: the deck reader and the model builder.
+//
+// The bytes are a deck. They go through run::CheckDeck (deck::ReadDeck, then model::BuildModel
+// of every PROB problem when the deck read cleanly) and the listing (run::EchoDeck) as
+// `seadyn check` runs them; then, as the bad-deck tests do (test/decks/decks_test.cc), every
+// PROB problem with no read error on its own lines is built. Besides the sanitizers' checks it
+// stops on a built model or initial state that holds a NaN or an infinity (bad input must give
+// an error, never a NaN) and on an error whose message is empty.
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "seadyn/deck/diagnostics.h"
+#include "seadyn/deck/reader.h"
+#include "seadyn/model/builder.h"
+#include "seadyn/run/check.h"
+#include "seadyn/run/echo.h"
+
+namespace {
+
+using seadyn::deck::Diagnostic;
+using seadyn::deck::Diagnostics;
+using seadyn::deck::Problem;
+using seadyn::model::BuildResult;
+
+[[noreturn]] void Fail(const char* what, int index) {
+  std::fprintf(stderr, "deck_fuzz: %s (index %d)\n", what, index);
+  std::abort();
+}
+
+bool Finite(double v) { return std::isfinite(v); }
+
+/// Stops when the model or its initial state holds a non-finite number.
+void CheckFinite(const BuildResult& b) {
+  for (const seadyn::model::Node& n : b.model.nodes) {
+    if (!n.position.allFinite()) Fail("a node position is not finite", n.id.number);
+  }
+  for (const seadyn::model::Element& e : b.model.elements) {
+    if (!Finite(e.initial_tension) || !Finite(e.dummy_tension) || !Finite(e.unstretched_length) ||
+        !Finite(e.initial_length)) {
+      Fail("an element's length or tension is not finite", e.id.number);
+    }
+  }
+  const seadyn::model::State& s = b.state;
+  if (!s.positions.allFinite() || !s.velocities.allFinite() || !s.unstretched_lengths.allFinite() ||
+      !s.tensions.allFinite()) {
+    Fail("the initial state is not finite", 0);
+  }
+}
+
+/// Stops on an error without a message; formats every diagnostic.
+void CheckDiagnostics(const Diagnostics& diags) {
+  int i = 0;
+  for (const Diagnostic& d : diags.all()) {
+    if (d.message.empty()) Fail("a diagnostic has no message", i);
+    if (diags.Format(d).empty()) Fail("a diagnostic formats as nothing", i);
+    ++i;
+  }
+}
+
+/// The first line of a problem: its first title record (or its flag when it has none).
+int FirstLine(const Problem& p) { return p.titles.empty() ? p.pos.line : p.titles.front().line; }
+
+/// test/decks/decks_test.cc's ReadAndBuild: builds each PROB problem with no read error on its
+/// lines (from its first title record to the next problem's; an error without a line blocks
+/// every problem).
+void BuildCleanProblems(std::string_view text) {
+  Diagnostics diags("fuzz.sdn");
+  const seadyn::deck::Deck deck = seadyn::deck::ReadDeck(text, &diags);
+  const std::vector<Diagnostic> read_diags = diags.all();
+  const std::vector<Problem>& problems = deck.problems;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const int first = i == 0 ? 1 : FirstLine(problems[i]);
+    const int last =
+        i + 1 < problems.size() ? FirstLine(problems[i + 1]) - 1 : std::numeric_limits<int>::max();
+    bool clean = !problems[i].is_restart();
+    for (const Diagnostic& d : read_diags) {
+      if (d.severity != seadyn::deck::Severity::kError) continue;
+      if (d.pos.line == 0 || (d.pos.line >= first && d.pos.line <= last)) clean = false;
+    }
+    if (!clean) continue;
+    const auto built = seadyn::model::BuildModel(problems[i].definition, &diags);
+    if (built) CheckFinite(*built);
+  }
+  CheckDiagnostics(diags);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  {
+    // `seadyn check`.
+    Diagnostics diags("fuzz.sdn");
+    const seadyn::run::CheckedDeck checked = seadyn::run::CheckDeck(text, &diags);
+    for (const auto& built : checked.builds) {
+      if (built) CheckFinite(*built);
+    }
+    CheckDiagnostics(diags);
+    const std::string listing = seadyn::run::EchoDeck(checked, "fuzz.sdn");
+    if (listing.empty()) Fail("the listing is empty", 0);
+    // Without any error every problem was built above, as BuildCleanProblems would.
+    if (!diags.has_errors()) return 0;
+  }
+  BuildCleanProblems(text);
+  return 0;
+}

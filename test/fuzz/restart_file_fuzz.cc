@@ -1,0 +1,56 @@
+// libFuzzer target: the restart-file reader (run::DecodeRestartFile).
+//
+// The bytes are a restart file. They are decoded twice: as they are (the header checks: size,
+// magic number, version, payload size, checksum) and with the header's payload size and CRC-32
+// made to agree with the payload, so that every mutation of the payload reaches the payload
+// decoder (a checksummed but inconsistent file is what a faulty writer would give). Besides
+// the sanitizers' checks it stops on a refusal without a reason and on a decoded file that does
+// not encode back to the same bytes (restart is bit-exact).
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+#include "seadyn/run/restart_file.h"
+
+namespace {
+
+[[noreturn]] void Fail(const char* what) {
+  std::fprintf(stderr, "restart_file_fuzz: %s\n", what);
+  std::abort();
+}
+
+/// Decodes `bytes`; a decoded file must encode back to `bytes`, a refusal must say why.
+void Decode(std::string_view bytes) {
+  std::string why;
+  const auto file = seadyn::run::DecodeRestartFile(bytes, &why);
+  if (!file) {
+    if (why.empty()) Fail("a refused file has no reason");
+    return;
+  }
+  if (seadyn::run::EncodeRestartFile(*file) != bytes) {
+    Fail("a decoded file does not encode back to its bytes");
+  }
+}
+
+/// Little-endian `v` over `n` bytes of `out` at `at`.
+void Put(std::uint64_t v, std::size_t at, int n, std::string* out) {
+  for (int k = 0; k < n; ++k) (*out)[at + k] = static_cast<char>((v >> (8 * k)) & 0xFFU);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  Decode(bytes);
+  if (size < seadyn::run::kRestartHeaderSize) return 0;
+  // The header: "SEADYNRS" | u32 version | u64 payload size | u32 CRC-32 of the payload.
+  std::string fixed(bytes);
+  const std::string_view payload = bytes.substr(seadyn::run::kRestartHeaderSize);
+  Put(payload.size(), 12, 8, &fixed);
+  Put(seadyn::run::Crc32(payload), 20, 4, &fixed);
+  if (fixed != bytes) Decode(fixed);
+  return 0;
+}
