@@ -2,10 +2,10 @@
 //
 // The bytes are a deck. They go through run::CheckDeck (deck::ReadDeck, then model::BuildModel
 // of every PROB problem when the deck read cleanly) and the listing (run::EchoDeck) as
-// `seadyn check` runs them; then, as the bad-deck tests do (test/decks/decks_test.cc), every
-// PROB problem with no read error on its own lines is built. Besides the sanitizers' checks it
-// stops on a built model or initial state that holds a NaN or an infinity (bad input must give
-// an error, never a NaN) and on an error whose message is empty.
+// `seadyn check` runs them; when the deck has read errors, every PROB problem with no read
+// error on its own lines is then built, as the bad-deck tests do (test/decks/decks_test.cc).
+// Besides the sanitizers' checks it stops on a built model or initial state that holds a NaN or an
+// infinity (bad input must give an error, never a NaN) and on an error whose message is empty.
 
 #include <cmath>
 #include <cstdint>
@@ -67,20 +67,18 @@ void CheckDiagnostics(const Diagnostics& diags) {
 /// The first line of a problem: its first title record (or its flag when it has none).
 int FirstLine(const Problem& p) { return p.titles.empty() ? p.pos.line : p.titles.front().line; }
 
-/// test/decks/decks_test.cc's ReadAndBuild: builds each PROB problem with no read error on its
-/// lines (from its first title record to the next problem's; an error without a line blocks
-/// every problem).
-void BuildCleanProblems(std::string_view text) {
+/// test/decks/decks_test.cc's ReadAndBuild on a deck already read: builds each PROB problem
+/// with no error of `read` on its lines (from its first title record to the next problem's; an
+/// error without a line blocks every problem).
+void BuildCleanProblems(const seadyn::deck::Deck& deck, const std::vector<Diagnostic>& read) {
   Diagnostics diags("fuzz.sdn");
-  const seadyn::deck::Deck deck = seadyn::deck::ReadDeck(text, &diags);
-  const std::vector<Diagnostic> read_diags = diags.all();
   const std::vector<Problem>& problems = deck.problems;
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const int first = i == 0 ? 1 : FirstLine(problems[i]);
     const int last =
         i + 1 < problems.size() ? FirstLine(problems[i + 1]) - 1 : std::numeric_limits<int>::max();
     bool clean = !problems[i].is_restart();
-    for (const Diagnostic& d : read_diags) {
+    for (const Diagnostic& d : read) {
       if (d.severity != seadyn::deck::Severity::kError) continue;
       if (d.pos.line == 0 || (d.pos.line >= first && d.pos.line <= last)) clean = false;
     }
@@ -95,19 +93,20 @@ void BuildCleanProblems(std::string_view text) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  {
-    // `seadyn check`.
-    Diagnostics diags("fuzz.sdn");
-    const seadyn::run::CheckedDeck checked = seadyn::run::CheckDeck(text, &diags);
-    for (const auto& built : checked.builds) {
-      if (built) CheckFinite(*built);
-    }
-    CheckDiagnostics(diags);
-    const std::string listing = seadyn::run::EchoDeck(checked, "fuzz.sdn");
-    if (listing.empty()) Fail("the listing is empty", 0);
-    // Without any error every problem was built above, as BuildCleanProblems would.
-    if (!diags.has_errors()) return 0;
+  // `seadyn check`: read, build, list.
+  Diagnostics diags("fuzz.sdn");
+  const seadyn::run::CheckedDeck checked = seadyn::run::CheckDeck(text, &diags);
+  bool built_any = false;
+  for (const auto& built : checked.builds) {
+    if (!built) continue;
+    CheckFinite(*built);
+    built_any = true;
   }
-  BuildCleanProblems(text);
+  CheckDiagnostics(diags);
+  if (seadyn::run::EchoDeck(checked, "fuzz.sdn").empty()) Fail("the listing is empty", 0);
+  // CheckDeck builds every PROB problem of a deck that read without errors and none of any
+  // other. When none was built, its errors are the reader's (or each problem has a build error
+  // on its own lines, and nothing is built again): build as the bad-deck tests do.
+  if (!built_any && diags.has_errors()) BuildCleanProblems(checked.deck, diags.all());
   return 0;
 }
