@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -42,6 +43,12 @@ std::string Num(long long v) { return std::to_string(v); }
 
 std::string Plural(long long n, const char* singular, const char* plural) {
   return Num(n) + " " + (n == 1 ? singular : plural);
+}
+
+std::string TooFarApart(int a, int b) {
+  return "nodes " + Num(a) + " and " + Num(b) +
+         " are too far apart: their distance is not a finite number (expected nodes less than " +
+         common::FormatG(std::sqrt(std::numeric_limits<double>::max()), 2) + " apart)";
 }
 
 namespace {

@@ -333,6 +333,11 @@ void Builder::InitialState() {
     const Eigen::Vector3d& p2 =
         model_.nodes[static_cast<std::size_t>(el.nodes[1].index())].position;
     const double l = (p2 - p1).norm();
+    if (!std::isfinite(l)) {
+      Err(rec, "ELEM", 2, "IT1",
+          who() + ": " + TooFarApart(el.nodes[0].number, el.nodes[1].number));
+      continue;
+    }
     el.initial_length = l;
     const physics::Compression compression = el.kind == ElementKind::kCompression
                                                  ? physics::Compression::kSupported
@@ -377,7 +382,18 @@ void Builder::InitialState() {
         l0 = el.unstretched_length;
       }
       if (el.kind != ElementKind::kCatenary && l0 > 0.0) {
-        tension = m.law.Tension((l - l0) / l0, compression);
+        const double strain = (l - l0) / l0;
+        tension = m.law.Tension(strain, compression);
+        if (!std::isfinite(tension)) {
+          Err(rec, "ELEM", 10, "DSO",
+              who() + ": the unstretched length " + common::FormatG(l0, 10) + " gives the strain " +
+                  common::FormatG(strain, 10) + ", at which the tension is " +
+                  common::FormatG(tension, 10) +
+                  ", not a finite number (ISIGO = 2: expected an unstretched length nearer the "
+                  "element's length " +
+                  common::FormatG(l, 10) + ")");
+          continue;
+        }
       }
     } else if (model_.initial_state == InitialState::kEquilibrium) {
       const double strain = m.law.StrainAt(tension, compression);

@@ -26,6 +26,9 @@ using deck::RecordRef;
 std::string Num(long long v);
 /// "n singular" or "n plural"
 std::string Plural(long long n, const char* singular, const char* plural);
+/// For two nodes whose distance is not a finite number (a coordinate difference above the
+/// square root of the largest double, about 1.3E154): "nodes a and b are too far apart ...".
+std::string TooFarApart(int a, int b);
 
 /// Resolved constraint codes of a NODE record (section 6.14 note 2).
 struct Codes {

@@ -157,6 +157,15 @@ void Builder::NodeLine(int index, int previous) {
   const Eigen::Vector3d p0 = ToVector(first.position);
   const Eigen::Vector3d p1 = ToVector(last.position);
   const int steps = (l - f) / k;
+  if (!std::isfinite((p1 - p0).norm())) {
+    Eigen::Index axis = 0;
+    (p1 - p0).cwiseAbs().maxCoeff(&axis);
+    static constexpr const char* kAxes[] = {"X", "Y", "Z"};
+    Err(last, "NODE", 3 + static_cast<int>(axis), kAxes[axis],
+        "cannot generate the nodes between the line ends: " + TooFarApart(f, l));
+    Cover(f + k, k, steps - 1);
+    return;
+  }
   for (int j = 1; j < steps; ++j) {
     const double t = static_cast<double>(j) / steps;
     Define(f + j * k, p0 + t * (p1 - p0), codes, NodeOrigin::kNodeGeneration,
@@ -211,6 +220,10 @@ void Builder::LineRecord(int index, int order_pos) {
   gen.p0 = model_.nodes[static_cast<std::size_t>(nold - 1)].position;
   gen.p1 = model_.nodes[static_cast<std::size_t>(iend - 1)].position;
   gen.ref = RecordRef{DataSet::kLine, index};
+  if ((r.count > 0 || r.catenary()) && !std::isfinite((gen.p1 - gen.p0).norm())) {
+    Err(r, "LINE", 3, "I", "cannot generate nodes from NOLD to I: " + TooFarApart(nold, iend));
+    return fail();
+  }
   if (!r.catenary()) {
     StraightLine(r, gen);
     return;
