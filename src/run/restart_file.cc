@@ -230,8 +230,21 @@ bool DecodeGrowth(Decoder* d, SavedState::Growth* g, std::string* why) {
     d->U8(&set);
     if (!d->I32(&n.source.record.index)) return false;
     if (role > static_cast<std::uint8_t>(model::NodeRole::kSlave) ||
-        origin > static_cast<std::uint8_t>(model::NodeOrigin::kLineGeneration)) {
-      *why = "grown model node " + std::to_string(i + 1) + ": role or origin out of range";
+        origin > static_cast<std::uint8_t>(model::NodeOrigin::kLineGeneration) ||
+        set > static_cast<std::uint8_t>(common::DataSet::kTfun)) {
+      *why =
+          "grown model node " + std::to_string(i + 1) + ": role, origin or data set out of range";
+      return false;
+    }
+    // A model's nodes are numbered 1, 2, ... in order; a master is one of them (or none).
+    if (n.id.number != static_cast<int>(i) + 1) {
+      *why = "grown model node " + std::to_string(i + 1) + ": numbered " +
+             std::to_string(n.id.number) + " (expected " + std::to_string(i + 1) + ")";
+      return false;
+    }
+    if (n.master.number < 0 || static_cast<std::size_t>(n.master.number) > nn) {
+      *why = "grown model node " + std::to_string(i + 1) + ": master node " +
+             std::to_string(n.master.number) + " is out of range";
       return false;
     }
     n.role = static_cast<model::NodeRole>(role);
@@ -260,6 +273,11 @@ bool DecodeGrowth(Decoder* d, SavedState::Growth* g, std::string* why) {
     if (!d->U8(&generated)) return false;
     if (kind < -1 || kind > 1 || generated > 1) {
       *why = "grown model element " + std::to_string(i + 1) + ": kind or flag out of range";
+      return false;
+    }
+    if (el.id.number != static_cast<int>(i) + 1) {
+      *why = "grown model element " + std::to_string(i + 1) + ": numbered " +
+             std::to_string(el.id.number) + " (expected " + std::to_string(i + 1) + ")";
       return false;
     }
     const auto node_ok = [&](int number) {

@@ -4,8 +4,9 @@
 // magic number, version, payload size, checksum) and with the header's payload size and CRC-32
 // made to agree with the payload, so that every mutation of the payload reaches the payload
 // decoder (a checksummed but inconsistent file is what a faulty writer would give). Besides
-// the sanitizers' checks it stops on a refusal without a reason and on a decoded file that does
-// not encode back to the same bytes (restart is bit-exact).
+// the sanitizers' checks it stops on a refusal without a reason, on a decoded file that does
+// not encode back to the same bytes (restart is bit-exact) and on a grown model that is not a
+// model's node and element lists.
 
 #include <cstdint>
 #include <cstdio>
@@ -22,7 +23,31 @@ namespace {
   std::abort();
 }
 
-/// Decodes `bytes`; a decoded file must encode back to `bytes`, a refusal must say why.
+/// A grown model must be a model's node and element lists: numbered 1, 2, ... in order, every
+/// node number it holds naming one of its nodes (or none, for a master), every code one of its
+/// enumerators.
+void CheckGrowth(const seadyn::run::SavedState::Growth& g) {
+  const auto nn = static_cast<int>(g.nodes.size());
+  for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+    const seadyn::model::Node& n = g.nodes[i];
+    if (n.id.number != static_cast<int>(i) + 1) Fail("a grown node is not numbered in order");
+    if (n.master.number < 0 || n.master.number > nn) Fail("a grown node's master is no node");
+    if (n.source.record.set > seadyn::common::DataSet::kTfun ||
+        n.source.record.set < seadyn::common::DataSet::kBloc) {
+      Fail("a grown node's data set code is no data set");
+    }
+  }
+  for (std::size_t i = 0; i < g.elements.size(); ++i) {
+    const seadyn::model::Element& e = g.elements[i];
+    if (e.id.number != static_cast<int>(i) + 1) Fail("a grown element is not numbered in order");
+    for (const seadyn::model::NodeId n : e.nodes) {
+      if (n.number < 1 || n.number > nn) Fail("a grown element's node is no node");
+    }
+  }
+}
+
+/// Decodes `bytes`; a decoded file must encode back to `bytes` and hold consistent grown
+/// models, a refusal must say why.
 void Decode(std::string_view bytes) {
   std::string why;
   const auto file = seadyn::run::DecodeRestartFile(bytes, &why);
@@ -32,6 +57,9 @@ void Decode(std::string_view bytes) {
   }
   if (seadyn::run::EncodeRestartFile(*file) != bytes) {
     Fail("a decoded file does not encode back to its bytes");
+  }
+  for (const seadyn::run::SavedState& r : file->records) {
+    if (r.growth) CheckGrowth(*r.growth);
   }
 }
 

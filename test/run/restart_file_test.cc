@@ -162,6 +162,42 @@ TEST(RestartFileTest, DynamicAdditionsAndGrowthRoundTrip) {
   EXPECT_EQ(why, "is malformed: record 2: grown model element 2: a node number is out of range");
 }
 
+// A grown model must be a model's node and element lists: numbered in order, masters among its
+// nodes, data set codes of data sets. (These are written as they are, so a faulty writer is
+// what gives such a file; restart_file_fuzz found the first.)
+TEST(RestartFileTest, GrownModelWithWrongNumbersOrCodesIsRefused) {
+  RestartFile f = MakeFile();
+  SavedState::Growth g;
+  g.nodes.resize(3);
+  for (int i = 0; i < 3; ++i) g.nodes[static_cast<std::size_t>(i)].id = model::NodeId{i + 1};
+  g.nodes[2].master = model::NodeId{3};
+  g.elements.resize(2);
+  g.elements[0].id = model::ElementId{1};
+  g.elements[0].nodes = {model::NodeId{1}, model::NodeId{2}};
+  g.elements[1].id = model::ElementId{2};
+  g.elements[1].nodes = {model::NodeId{2}, model::NodeId{3}};
+  f.records[1].growth = g;
+  std::string why;
+  ASSERT_TRUE(DecodeRestartFile(EncodeRestartFile(f), &why)) << why;
+
+  f.records[1].growth->nodes[1].id = model::NodeId{7};
+  EXPECT_FALSE(DecodeRestartFile(EncodeRestartFile(f), &why));
+  EXPECT_EQ(why, "is malformed: record 2: grown model node 2: numbered 7 (expected 2)");
+  f.records[1].growth = g;
+  f.records[1].growth->nodes[2].master = model::NodeId{4};
+  EXPECT_FALSE(DecodeRestartFile(EncodeRestartFile(f), &why));
+  EXPECT_EQ(why, "is malformed: record 2: grown model node 3: master node 4 is out of range");
+  f.records[1].growth = g;
+  f.records[1].growth->nodes[0].source.record.set = static_cast<common::DataSet>(15);
+  EXPECT_FALSE(DecodeRestartFile(EncodeRestartFile(f), &why));
+  EXPECT_EQ(why,
+            "is malformed: record 2: grown model node 1: role, origin or data set out of range");
+  f.records[1].growth = g;
+  f.records[1].growth->elements[1].id = model::ElementId{1};
+  EXPECT_FALSE(DecodeRestartFile(EncodeRestartFile(f), &why));
+  EXPECT_EQ(why, "is malformed: record 2: grown model element 2: numbered 1 (expected 2)");
+}
+
 /// Rewrites the header's CRC so that a deliberately altered payload passes the checksum.
 void FixCrc(std::string* bytes) {
   const std::uint32_t crc = Crc32(std::string_view(*bytes).substr(kRestartHeaderSize));
