@@ -1,8 +1,9 @@
-// libFuzzer target: the deck reader and the model builder.
+// libFuzzer target: the deck reader, the model builder and the subanalysis builder.
 //
 // The bytes are a deck. They go through run::CheckDeck (deck::ReadDeck, then model::BuildModel
 // of every PROB problem when the deck read cleanly) and the listing (run::EchoDeck) as
-// `seadyn check` runs them; when the deck has read errors, every PROB problem with no read
+// `seadyn check` runs them; every SAO of a built problem is then resolved by
+// model::BuildSubanalysis from the model's initial state; when the deck has read errors, every PROB problem with no read
 // error on its own lines is then built, as the bad-deck tests do (test/decks/decks_test.cc).
 // Besides the sanitizers' checks it stops on a built model or initial state that holds a NaN or an
 // infinity (bad input must give an error, never a NaN) and on an error whose message is empty.
@@ -19,6 +20,7 @@
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"
 #include "seadyn/model/builder.h"
+#include "seadyn/model/subanalysis_builder.h"
 #include "seadyn/run/check.h"
 #include "seadyn/run/echo.h"
 
@@ -64,6 +66,31 @@ void CheckDiagnostics(const Diagnostics& diags) {
   }
 }
 
+/// Resolves every SAO of `problem` against its built model, starting each from the initial
+/// state (the solver would start a later SAO from the one before's end); stops on a refusal
+/// without a message.
+void BuildSubanalyses(const Problem& problem, const BuildResult& built) {
+  Diagnostics diags("fuzz.sdn");
+  seadyn::model::SubanalysisContext context;
+  context.diags = &diags;
+  context.definition = &problem.definition;
+  int index = 0;
+  for (const seadyn::deck::Sao& sao : problem.saos) {
+    seadyn::model::Subanalysis resolved;
+    std::vector<std::string> messages;
+    if (!seadyn::model::BuildSubanalysis(built.model, sao, built.state, context, &resolved,
+                                         &messages) &&
+        messages.empty()) {
+      Fail("a subanalysis was refused without a message", index);
+    }
+    for (const std::string& m : messages) {
+      if (m.empty()) Fail("a subanalysis message is empty", index);
+    }
+    ++index;
+  }
+  CheckDiagnostics(diags);
+}
+
 /// The first line of a problem: its first title record (or its flag when it has none).
 int FirstLine(const Problem& p) { return p.titles.empty() ? p.pos.line : p.titles.front().line; }
 
@@ -84,7 +111,9 @@ void BuildCleanProblems(const seadyn::deck::Deck& deck, const std::vector<Diagno
     }
     if (!clean) continue;
     const auto built = seadyn::model::BuildModel(problems[i].definition, &diags);
-    if (built) CheckFinite(*built);
+    if (!built) continue;
+    CheckFinite(*built);
+    BuildSubanalyses(problems[i], *built);
   }
   CheckDiagnostics(diags);
 }
@@ -97,9 +126,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Diagnostics diags("fuzz.sdn");
   const seadyn::run::CheckedDeck checked = seadyn::run::CheckDeck(text, &diags);
   bool built_any = false;
-  for (const auto& built : checked.builds) {
+  for (std::size_t i = 0; i < checked.builds.size(); ++i) {
+    const auto& built = checked.builds[i];
     if (!built) continue;
     CheckFinite(*built);
+    BuildSubanalyses(checked.deck.problems[i], *built);
     built_any = true;
   }
   CheckDiagnostics(diags);
