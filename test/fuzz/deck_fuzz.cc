@@ -3,10 +3,12 @@
 // The bytes are a deck. They go through run::CheckDeck (deck::ReadDeck, then model::BuildModel
 // of every PROB problem when the deck read cleanly) and the listing (run::EchoDeck) as
 // `seadyn check` runs them; every SAO of a built problem is then resolved by
-// model::BuildSubanalysis from the model's initial state; when the deck has read errors, every PROB problem with no read
-// error on its own lines is then built, as the bad-deck tests do (test/decks/decks_test.cc).
-// Besides the sanitizers' checks it stops on a built model or initial state that holds a NaN or an
-// infinity (bad input must give an error, never a NaN) and on an error whose message is empty.
+// model::BuildSubanalysis from the model's initial state. When the deck has read errors, every
+// PROB problem with no read error on its own lines is then built, as the bad-deck tests do
+// (test/decks/decks_test.cc), and its SAOs resolved. Besides the sanitizers' checks it stops on
+// a built model or initial state that holds a NaN or an infinity (bad input must give an error,
+// never a NaN), on an error whose message is empty and on a subanalysis refused without a
+// message.
 
 #include <cmath>
 #include <cstdint>
