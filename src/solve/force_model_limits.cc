@@ -204,7 +204,15 @@ void ForceModel::SeabedPressure(const SeabedContact& sc, const Eigen::VectorXd& 
   // dp/dt = −(upward velocity); at rest (statics) 0.
   const double pdot =
       kinematics_.moving ? g.sign * kinematics_.velocities[3 * sc.node + g.axis] : 0.0;
-  *pressure = ls.seabed_stiffness * *p + ls.seabed_damping * pdot;
+  *pressure = ls.seabed_stiffness * *p + ls.seabed_damping * DashpotEngagement(ls, *p) * pdot;
+}
+
+double ForceModel::DashpotEngagement(const model::LimitSet& ls, double p) {
+  // The dashpot engages linearly over the first TOLIM of penetration, so that the contact force
+  // stays continuous when a node reaches the seabed moving (Newton's iteration cannot converge
+  // on a force that jumps there).
+  if (!(p > 0.0)) return 0.0;
+  return ls.tolerance > 0.0 && p < ls.tolerance ? p / ls.tolerance : 1.0;
 }
 
 void ForceModel::AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r) {
@@ -222,7 +230,7 @@ void ForceModel::AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r) {
     const int n3 = 3 * sc.node;
     const double normal = pressure * sc.area;
     (*r)[n3 + axis] += up * normal;
-    damping_.node[n3 + axis] += ls.seabed_damping * sc.area;
+    damping_.node[n3 + axis] += ls.seabed_damping * DashpotEngagement(ls, p) * sc.area;
     if (!(ls.friction > 0.0) || !kinematics_.moving) continue;
     AddSeabedFriction(sc, p, r);
   }
@@ -273,7 +281,13 @@ void ForceModel::AddSeabedStiffness(const Eigen::VectorXd& x, double* v) const {
     const int c = 3 * sc.node + axis;
     if (!constraints_.free[static_cast<std::size_t>(c)]) continue;
     const model::LimitSet& ls = model_->limits[static_cast<std::size_t>(sc.limit_index)];
-    v[assembly_.diagonal_slot[static_cast<std::size_t>(c)]] += ls.seabed_stiffness * sc.area;
+    double k = ls.seabed_stiffness;
+    if (kinematics_.moving && p > 0.0 && p < ls.tolerance) {
+      // The engaging dashpot's CBOT·(dp/dt)/TOLIM (negative while the node rises).
+      const model::Gravity& g = model_->flags.gravity;
+      k += ls.seabed_damping * g.sign * kinematics_.velocities[c] / ls.tolerance;
+    }
+    v[assembly_.diagonal_slot[static_cast<std::size_t>(c)]] += k * sc.area;
   }
 }
 

@@ -1,5 +1,7 @@
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <vector>
 
 #include "seadyn/solve/integrator_context.h"
 #include "seadyn/solve/integrator_newmark.h"
@@ -9,13 +11,21 @@ namespace seadyn::solve {
 
 namespace {
 
-/// A correction that reduces DNORM by less than this factor is halved.
-constexpr double kSlowNewton = 0.7;
 /// The DT estimate of this unconditionally stable method: this multiple of DIM's.
 constexpr double kImplicitEstimateFactor = 20.0;
+/// An iteration that leaves more than this fraction of the residual norm has K* re-formed at
+/// its end (doc/extensions.md, "The iterated Newmark's Newton iteration").
+constexpr double kPoorContraction = 0.5;
+/// The line search halves a correction at most this many times.
+constexpr int kLineSearchCuts = 6;
+/// Armijo's sufficient decrease: ‖r(λ)‖ ≤ (1 − kArmijo·λ)‖r(0)‖.
+constexpr double kArmijo = 1e-4;
 
-/// Newmark iterated by Newton to DNORM ≤ |DERR| and RNORM ≤ |RERR|, K* refactorised at every
-/// step's start (so that a step depends only on the State).
+/// Newmark iterated to DNORM ≤ |DERR| and RNORM ≤ |RERR| by a damped semi-smooth Newton
+/// method (doc/extensions.md): K* factorised at the step's start and re-formed at the present
+/// iterate whenever a tension-only element went slack or taut since it was formed, or the last
+/// iteration left more than half of the residual; each correction is halved until the residual
+/// norm decreases (a backtracking line search). A step depends only on the State.
 class NewmarkIteratedIntegrator final : public NewmarkIntegrator {
  public:
   TrialOutcome Try(const TrialStep& step, StepContext* context, StepReport* report,
@@ -23,8 +33,17 @@ class NewmarkIteratedIntegrator final : public NewmarkIntegrator {
   double estimate_factor() const override { return kImplicitEstimateFactor; }
 
  private:
-  /// Takes back half of the last correction.
-  static void HalveCorrection(double h, StepContext* context);
+  /// The Euclidean norm of the dynamic residual on the free components (the merit function).
+  static double Merit(const StepContext& c);
+  /// Scales the last correction δ by `factor`: x, a and v follow (the line search).
+  static void ScaleCorrection(double factor, double h, StepContext* context);
+  /// The slack set of the last force evaluation (elements with no tension) into `slack_`;
+  /// true when it differs from what `slack_` held.
+  bool SlackSetChanged(const StepContext& context);
+  /// Forces and dynamic residual at the present iterate; false when they are not computable.
+  bool Evaluate(const TrialStep& step, StepContext* context);
+
+  std::vector<char> slack_;  ///< the slack set of the iterate K* was formed at
 };
 
 TrialOutcome NewmarkIteratedIntegrator::Try(const TrialStep& step, StepContext* context,
@@ -34,14 +53,16 @@ TrialOutcome NewmarkIteratedIntegrator::Try(const TrialStep& step, StepContext* 
   const double h = step.h;
   TrialOutcome stop = TrialOutcome::kFailed;
   if (!Begin(h, step.t1, /*refactor=*/true, context, &stop)) return stop;
+  SlackSetChanged(c);
   const DofMap& dofs = c.problem->dofs();
-  double prev = std::numeric_limits<double>::infinity();
-  int increases = 0;
   norms->previous = 0.0;
   norms->last = 0.0;
+  DynamicResidual(context);
+  double merit = Merit(c);
+  bool reform = false;
+  int increases = 0;
   for (int it = 1;; ++it) {
     norms->kount = it;
-    DynamicResidual(context);
     if (it > 1) {
       const double rn = ResidualNorm(dofs, c.rhs, o.residual_norm, c.problem->LastMaxTension(),
                                      c.problem->load_scale());
@@ -50,37 +71,77 @@ TrialOutcome NewmarkIteratedIntegrator::Try(const TrialStep& step, StepContext* 
         return TrialOutcome::kConverged;
       }
       if (it > o.iteration_limit) return TrialOutcome::kDiverged;  // (e)
+      // The tangent of the present active set (semi-smooth Newton), or of the present iterate
+      // when the held one no longer contracts.
+      if (SlackSetChanged(c) || reform) {
+        if (!c.TangentAt(c.x) || !AssembleEffective(h, context)) return TrialOutcome::kDiverged;
+      }
     }
     if (!solver_->Solve(c.rhs, &c.delta)) return TrialOutcome::kDiverged;
     ++report->iterations;
     const double dmax = Correct(h, context);
-    double dn = c.DNorm(c.delta);
-    if (it >= 2 && std::isfinite(dn) && dn > kSlowNewton * prev) {
-      // A Newton iteration that hardly contracts (a tension-only element switching between
-      // slack and taut, a dashpot switching off: a 2-cycle): take half the correction.
-      HalveCorrection(h, context);
-      dn *= 0.5;
+    if (!Evaluate(step, context)) return TrialOutcome::kDiverged;
+    double trial = Merit(c);
+    double lambda = 1.0;
+    for (int cut = 0; cut < kLineSearchCuts && !(trial <= (1.0 - kArmijo * lambda) * merit);
+         ++cut) {
+      ScaleCorrection(0.5, h, context);
+      lambda *= 0.5;
+      if (!Evaluate(step, context)) return TrialOutcome::kDiverged;
+      trial = Merit(c);
     }
+    // A residual the line search could not reduce counts as an increase (c).
+    increases = trial < merit ? 0 : increases + 1;
+    reform = trial > kPoorContraction * merit;
+    merit = trial;
+    const double dn = c.DNorm(c.delta);
     norms->previous = norms->last;
     norms->last = dn;
-    if (!std::isfinite(dn) || dn > kDivergeNorm || dmax > kDivergeIncrement) {
+    if (!std::isfinite(dn) || !std::isfinite(merit) || dn > kDivergeNorm ||
+        dmax > kDivergeIncrement) {
       return TrialOutcome::kDiverged;  // (b), (d)
     }
-    increases = dn > prev ? increases + 1 : 0;
     if (increases >= kDivergeIncreases) return TrialOutcome::kDiverged;  // (c)
-    prev = dn;
-    if (!c.Forces(step.t1, h, c.x, c.v, &c.f, true)) return TrialOutcome::kDiverged;
   }
 }
 
-void NewmarkIteratedIntegrator::HalveCorrection(double h, StepContext* context) {
+bool NewmarkIteratedIntegrator::Evaluate(const TrialStep& step, StepContext* context) {
+  StepContext& c = *context;
+  if (!c.Forces(step.t1, step.h, c.x, c.v, &c.f, true)) return false;
+  DynamicResidual(context);
+  return true;
+}
+
+double NewmarkIteratedIntegrator::Merit(const StepContext& c) {
+  double s = 0.0;
+  for (int q : c.problem->dofs().free_components()) s += c.rhs[q] * c.rhs[q];
+  return std::sqrt(s);
+}
+
+void NewmarkIteratedIntegrator::ScaleCorrection(double factor, double h, StepContext* context) {
   StepContext& c = *context;
   const double bh2 = c.options.beta * h * h, gh = c.options.gamma * h;
+  const double d = factor - 1.0;
   for (int q : c.problem->dofs().free_components()) {
-    c.x[q] -= 0.5 * c.delta[q];
-    c.a[q] -= 0.5 * c.delta[q] / bh2;
-    c.v[q] -= 0.5 * gh * c.delta[q] / bh2;
+    c.x[q] += d * c.delta[q];
+    c.a[q] += d * c.delta[q] / bh2;
+    c.v[q] += d * gh * c.delta[q] / bh2;
+    c.delta[q] *= factor;
   }
+}
+
+bool NewmarkIteratedIntegrator::SlackSetChanged(const StepContext& context) {
+  const std::vector<double>& t = context.problem->last_tensions();
+  bool changed = slack_.size() != t.size();
+  slack_.resize(t.size());
+  for (std::size_t e = 0; e < t.size(); ++e) {
+    const char s = t[e] <= 0.0 ? 1 : 0;
+    if (slack_[e] != s) {
+      slack_[e] = s;
+      changed = true;
+    }
+  }
+  return changed;
 }
 
 }  // namespace

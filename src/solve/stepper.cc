@@ -19,6 +19,9 @@ namespace {
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
+/// Converged steps at a lowered step bound before it doubles back towards DT.
+constexpr int kBoundRecoverySteps = 50;
+
 /// Numbers in messages: up to 6 significant digits, as the static solvers.
 std::string Real(double v) {
   char buf[40];
@@ -511,13 +514,23 @@ void Stepper::Impl::FinishStep(double h, model::State* state, StepReport* report
   ++report->substeps;
   report->dt = h;
   report->time = state->time;
-  // Growth after JMPDT converged steps at a reduced step (never above the limit).
+  // Growth after JMPDT converged steps at a reduced step (never above the limit). The iterated
+  // Newmark's limit, lowered by a reduction, doubles back towards a given DT after
+  // kBoundRecoverySteps converged steps at it (doc/extensions.md); DIM's and RFB's keep it for
+  // the rest of the SAO, as the manual's do.
   if (h == dt) ++good_steps;
-  if (options.step_growth == model::StepGrowth::kAfterGoodSteps && dt < dt_limit &&
-      good_steps >= options.good_steps_before_growth) {
-    dt = std::min(2.0 * dt, dt_limit);
-    good_steps = 0;
-    report->messages.push_back("NEW STEP SIZE = " + Real(dt));
+  if (options.step_growth == model::StepGrowth::kAfterGoodSteps) {
+    if (dt < dt_limit && good_steps >= options.good_steps_before_growth) {
+      dt = std::min(2.0 * dt, dt_limit);
+      good_steps = 0;
+      report->messages.push_back("NEW STEP SIZE = " + Real(dt));
+    } else if (options.method == DynamicMethod::kNewmarkIterated && dt == dt_limit &&
+               dt_limit < options.dt && good_steps >= kBoundRecoverySteps) {
+      dt_limit = std::min(2.0 * dt_limit, options.dt);
+      dt = dt_limit;
+      good_steps = 0;
+      report->messages.push_back("NEW STEP SIZE = " + Real(dt));
+    }
   }
   state->step_control.time_step = dt;
   state->step_control.time_step_limit = dt_limit;

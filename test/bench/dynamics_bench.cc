@@ -1,23 +1,20 @@
-// Benchmarks of the time-domain integrators: the OrcaFlex chain
-// moorings of the OrcaFlex reference data in test/solve/reference/orcaflex-chain (41, 76 and 170
-// elements) under the A1 heave (2 m, 10 s), continued for 3600 s of simulated time from the DEAD
-// equilibrium:
-//  - BM_Newmark/N: iterated implicit Newmark (ours), trapezoidal rule (β 1/4, γ 1/2), at
-//    Δt = 0.05 s (the step of test/solve/dynamics_orcaflex_test.cc), RERR 1e-4, DERR −1e-5;
-//  - BM_NewmarkCoarse/N: the same at Δt = 0.1 s;
-//  - BM_NewmarkHht/N: the same at Δt = 0.1 s with HHT α = −0.05 (ALPNEW; γ = 1/2 − α,
-//    β = (1 − α)²/4): the small numerical damping of the unresolved axial modes (EA/l ≈ 1.7e8
-//    N/m against M/(βΔt²) ≈ 6e6 N/m), the configuration test/solve/dynamics_orcaflex_test.cc
-//    checks within 3 %; BM_NewmarkHhtFine/N at Δt = 0.05 s. (The trapezoidal rule fails on a
-//    grounded element switching slack/taut in every Newton iteration: 87k step reductions.
-//    Re-forming K* on a slack/taut change cures that, but made WD0050's A2 grow without bound:
-//    not in the stepper yet.)
+// Benchmarks of the time-domain integrators: the OrcaFlex chain moorings of the OrcaFlex
+// reference data in test/solve/reference/orcaflex-chain as MoorDyn's replica models them
+// (orcaflex::MoordynReplicaModel: MoorDyn's drag and elastic frictional seabed, its 41, 76 and
+// 170 segments of 10 m), under the A1 heave (2 m, 10 s) ramped in over 10 s of a 30 s run-in
+// and continued for 3600 s of simulated time from the DEAD equilibrium:
+//  - BM_NewmarkCoarse/N: iterated implicit Newmark (ours), trapezoidal rule (β 1/4, γ 1/2), at
+//    Δt = 0.1 s, RERR 1e-4, DERR −1e-5: the speed figure, at the accuracy
+//    test/solve/dynamics_orcaflex_test.cc (BenchConfigurationIsWithinThreePercent) checks;
+//  - BM_Newmark/N: the same at Δt = 0.05 s;
+//  - BM_NewmarkHht/N, BM_NewmarkHhtFine/N: at Δt = 0.1 / 0.05 s with HHT α = −0.05 (ALPNEW;
+//    γ = 1/2 − α, β = (1 − α)²/4), the small numerical damping of the unresolved axial modes
+//    (EA/l ≈ 1.7e8 N/m against M/(βΔt²) ≈ 6e6 N/m);
 //  - BM_Dim/N: DIM at its own estimated stable step (DT ≤ 0);
-// each reported as the real-time factor (counter rt_factor = simulated / CPU seconds; the
-// target is ≥ 2000 for Newmark at the 3 % accuracy and ≥ 400 for DIM on WD0050), with the
+// each reported as the real-time factor (counter rt_factor = simulated / CPU seconds), with the
 // step count, µs a step, Newton/corrector iterations a step and step reductions. Setup
 // (reading, DEAD, Create) is outside the timed region. Untimed, each configuration is also run
-// from −10 s to 20 s and the fairlead tension extremes over 0-20 s are compared with
+// from −30 s to 20 s and the fairlead tension extremes over 0-20 s are compared with
 // OrcaFlex's (counters dmin_pct, dmax_pct: the accuracy the speed is measured at; omitted when
 // the reference files are not found: set SEADYN_SOURCE_DIR to the source tree).
 //
@@ -80,7 +77,9 @@ Prepared Prepare(const ChainCase& c, const std::string& solu, double dt, double 
   Prepared p;
   seadyn::deck::Diagnostics diags("bench.sdn");
   p.deck =
-      seadyn::deck::ReadDeck(seadyn::orcaflex::ChainDeck(c, 2.0, solu, dt, tmax, 10.0), &diags);
+      seadyn::deck::ReadDeck(seadyn::orcaflex::ChainDeck(c, 2.0, solu, dt, tmax, 10.0,
+                                                         seadyn::orcaflex::MoordynReplicaModel()),
+                             &diags);
   if (p.deck.problems.empty()) return p;
   p.built = seadyn::model::BuildModel(p.deck.problems[0].definition, &diags);
   if (!p.built) return p;
@@ -129,8 +128,8 @@ std::optional<solve::Stepper> MakeStepper(const Prepared& p, const Config& cfg,
   return solve::CreateStepper(p.built->model, &sao, o, ctx, state, &failure);
 }
 
-/// Steps from −10 s to `t_end`. With `fairlead` > 0 (untimed accuracy pass) it records the
-/// fairlead tension extremes over [0, 20] s after every step.
+/// Steps from the run-in's start to `t_end`. With `fairlead` > 0 (untimed accuracy pass) it records
+/// the fairlead tension extremes over [0, 20] s after every step.
 bool RunOnce(const Prepared& p, const Config& cfg, double t_end, int fairlead, RunStats* out) {
   seadyn::model::State state;
   std::optional<solve::Stepper> st = MakeStepper(p, cfg, &state);
@@ -210,7 +209,8 @@ void Bench(benchmark::State& bs, const Config& cfg, const std::string& solu, dou
     }
   }
   const double steps = static_cast<double>(std::max(run.steps, 1L));
-  bs.counters["rt_factor"] = (kSimulated + 10.0) / run.cpu;
+  const double run_in = seadyn::orcaflex::MoordynReplicaModel().run_in;
+  bs.counters["rt_factor"] = (kSimulated + run_in) / run.cpu;
   bs.counters["steps"] = static_cast<double>(run.steps);
   bs.counters["us_per_step"] = 1e6 * run.cpu / steps;
   bs.counters["it_per_step"] = static_cast<double>(run.iterations) / steps;

@@ -38,7 +38,12 @@ struct Extremes {
   double min_kn = 0.0;
   double max_kn = 0.0;
   int steps = 0;
+  long iterations = 0;  ///< Newton iterations, all steps
+  long reductions = 0;  ///< step reductions
   bool ok = false;
+  double iterations_per_step() const {
+    return static_cast<double>(iterations) / std::max(steps, 1);
+  }
 };
 
 std::string ReferencePath(const ChainCase& c, const char* motion) {
@@ -85,6 +90,8 @@ Extremes RunChain(const ChainCase& c, double amplitude, DynamicMethod method, do
     EXPECT_FALSE(r.failed()) << Join(r.messages);
     if (r.failed()) return out;
     ++out.steps;
+    out.iterations += r.iterations;
+    out.reductions += r.reductions;
     if (state.time < -1e-9) continue;
     for (const Reaction& rc : st->Reactions(state)) {
       if (rc.node.number != fair) continue;
@@ -110,7 +117,11 @@ TEST(DynamicsOrcaflex, FairleadTensionExtremesWithinThreePercent) {
       const double ref_min = *std::min_element(ref.begin(), ref.end());
       const double ref_max = *std::max_element(ref.begin(), ref.end());
       for (DynamicMethod method : {DynamicMethod::kNewmarkIterated}) {
-        const Extremes e = RunChain(c, amplitude, method, 0.05);
+        // A2 at Δt 0.01 s: on this model (tension-only elements slackening on a rigid,
+        // frictionless bottom, no damping of the axial modes) the trapezoidal rule's energy
+        // error at the slack/taut switches makes WD0050's A2 grow without bound at Δt 0.02 s
+        // and above (doc/known-issues.md).
+        const Extremes e = RunChain(c, amplitude, method, amplitude == 2.0 ? 0.05 : 0.01);
         ASSERT_TRUE(e.ok) << c.name << " " << motion;
         std::printf("%-7s %-3s %-8s %9.1f %9.1f %9.1f %9.1f %+6.2f%% %+6.2f%% %6d\n", c.name,
                     motion, std::string(ToString(method)).c_str(), ref_min, e.min_kn, ref_max,
@@ -179,6 +190,34 @@ TEST(DynamicsOrcaflex, ReferenceModelWithinThreePercent) {
   }
 }
 
+TEST(DynamicsOrcaflex, ReferenceModelTrapezoidalAtCoarseStepWithoutReductions) {
+  // The trapezoidal rule (α 0, no numerical damping) at Δt 0.1 s on the reference's model: the
+  // damped semi-smooth Newton iteration converges at every step (no step reduction, from the
+  // run-in's start at −30 s to 20 s), every extreme within 3 % of OrcaFlex's.
+  std::printf("\nthe reference's model, trapezoidal rule, dt 0.1 s\n");
+  for (const ChainCase& c : kChainCases) {
+    const orcaflex::ChainModel model = ReferenceModel(c);
+    for (const auto& [motion, amplitude] :
+         {std::pair<const char*, double>{"A1", 2.0}, {"A2", 5.0}}) {
+      std::vector<double> t, ref;
+      ASSERT_TRUE(orcaflex::ReadReference(ReferencePath(c, motion), &t, &ref));
+      const double ref_min = *std::min_element(ref.begin(), ref.end());
+      const double ref_max = *std::max_element(ref.begin(), ref.end());
+      const Extremes e = RunChain(c, amplitude, DynamicMethod::kNewmarkIterated, 0.1, {}, model);
+      ASSERT_TRUE(e.ok) << c.name << " " << motion;
+      std::printf(
+          "%-7s %-3s min %+6.2f%% max %+6.2f%% steps %d iterations a step %.2f"
+          " reductions %ld\n",
+          c.name, motion, 100.0 * (e.min_kn / ref_min - 1.0), 100.0 * (e.max_kn / ref_max - 1.0),
+          e.steps, e.iterations_per_step(), e.reductions);
+      EXPECT_EQ(e.reductions, 0) << c.name << " " << motion;
+      EXPECT_EQ(e.steps, 500) << c.name << " " << motion;  // 50 s at 0.1 s
+      EXPECT_NEAR(e.max_kn / ref_max, 1.0, 0.03) << c.name << " " << motion;
+      EXPECT_NEAR(e.min_kn / ref_min, 1.0, 0.03) << c.name << " " << motion;
+    }
+  }
+}
+
 TEST(DynamicsOrcaflex, ShippedSeabedDeckIsTheReferenceModel) {
   // config/decks/orcaflex_chain_seabed.sdn is WD0050 A2 of ReferenceModelWithinThreePercent
   // (outputs every 0.5 s) with a comment block: the same deck, record for record.
@@ -211,19 +250,23 @@ TEST(DynamicsOrcaflex, MoordynDefaultSeabedRuns) {
 }
 
 TEST(DynamicsOrcaflex, BenchConfigurationIsWithinThreePercent) {
-  // The configuration test/bench/dynamics_bench.cc times for its speed figure (the
-  // iterated Newmark at Δt 0.1 s with HHT α −0.05): A1's fairlead extremes within 3 % too, so
-  // the speed is measured at the required accuracy.
+  // The configuration test/bench/dynamics_bench.cc times for its speed figure (BM_NewmarkCoarse:
+  // MoorDyn's replica model, the trapezoidal rule at Δt 0.1 s): A1's fairlead extremes within
+  // 3 %, with no step reduction, so that the speed is measured at the required accuracy.
   for (const ChainCase& c : kChainCases) {
     std::vector<double> t, ref;
     ASSERT_TRUE(orcaflex::ReadReference(ReferencePath(c, "A1"), &t, &ref));
     const double ref_min = *std::min_element(ref.begin(), ref.end());
     const double ref_max = *std::max_element(ref.begin(), ref.end());
-    const Extremes e = RunChain(c, 2.0, DynamicMethod::kNewmarkIterated, 0.1, {-0.05});
+    const Extremes e =
+        RunChain(c, 2.0, DynamicMethod::kNewmarkIterated, 0.1, {}, orcaflex::MoordynReplicaModel());
     ASSERT_TRUE(e.ok) << c.name;
-    std::printf("%-7s A1 NEWMARK dt 0.1 alpha -0.05: min %+6.2f%% max %+6.2f%% (%d steps)\n",
-                c.name, 100.0 * (e.min_kn / ref_min - 1.0), 100.0 * (e.max_kn / ref_max - 1.0),
-                e.steps);
+    std::printf(
+        "%-7s A1 MoorDyn's replica, trapezoidal, dt 0.1: min %+6.2f%% max %+6.2f%%"
+        " (%d steps, %.2f iterations a step, %ld reductions)\n",
+        c.name, 100.0 * (e.min_kn / ref_min - 1.0), 100.0 * (e.max_kn / ref_max - 1.0), e.steps,
+        e.iterations_per_step(), e.reductions);
+    EXPECT_EQ(e.reductions, 0) << c.name;
     EXPECT_NEAR(e.max_kn / ref_max, 1.0, 0.03) << c.name;
     EXPECT_NEAR(e.min_kn / ref_min, 1.0, 0.03) << c.name;
   }

@@ -182,6 +182,32 @@ TEST(DynamicsRun, LargeStepIsReducedAndRecovers) {
   EXPECT_NEAR(r.state.time, 2.0, 1e-9);
 }
 
+TEST(DynamicsRun, IteratedNewmarkStepBoundRecovers) {
+  // A run continued from a state whose step bound is DT/4 (as a reduction leaves it): the
+  // iterated Newmark doubles the bound back after 50 converged steps at it, to DT/2 and then to
+  // DT, with the manual's NEW STEP SIZE message each time, and takes the rest at DT.
+  Chain ch = MakeChain("DYN\nSOLU,RFB,,1e-6,-1e-8,W13,30\nTIME,0.01,1.5\n");
+  ASSERT_TRUE(ch.c->built);
+  model::State start = ch.equilibrium;
+  start.time = 0.0;
+  start.step_control.time_step = 0.0025;
+  start.step_control.time_step_limit = 0.0025;
+  DynamicContext cont;
+  cont.continuation = true;
+  const DynamicResult r = SolveDynamic(ch.c->model(), ch.c->sao(1), cont, start);
+  ASSERT_EQ(r.summary.status, SolveStatus::kCompleted) << Join(r.summary.messages);
+  std::vector<std::string> growth;
+  for (const std::string& m : r.summary.messages) {
+    if (m.rfind("NEW STEP SIZE = ", 0) == 0) growth.push_back(m);
+  }
+  EXPECT_EQ(growth, (std::vector<std::string>{"NEW STEP SIZE = 0.005", "NEW STEP SIZE = 0.01"}))
+      << Join(r.summary.messages);
+  // 50 steps at 0.0025 s, 50 at 0.005 s (0.375 s), the remaining 1.125 s at 0.01 s.
+  EXPECT_EQ(r.steps, 50 + 50 + 113);
+  EXPECT_NEAR(r.state.time, 1.5, 1e-9);
+  EXPECT_EQ(r.state.step_control.time_step_limit, 0.01);
+}
+
 TEST(DynamicsRun, InitSetsFreeVelocities) {
   Chain ch = MakeChain("DYN\nINIT,1,2,0\nINIT,0,0,0,3,4\nTIME,0.01,0.01\n");
   ASSERT_TRUE(ch.c->built);

@@ -95,6 +95,18 @@ inline constexpr const char* kOrcaflexDrag = "1.3333333333333333,0.6388888888888
 /// "typically 0.4 to 0.8"), MoorDyn's default FricDamp 200 s/m, i.e. VFRIC 1/200 m/s.
 inline constexpr const char* kMoordynSeabed = "1e5,1e4,0.5,0.005";
 
+/// MoorDyn's replica of the case as MoorDyn runs it (FloatingArrayDesign/MoorDyn,
+/// tests/Mooring/WD00x0_Chain.txt): its drag (Cd 1.37, CdAx 0.64 referred to π·d: C_T 2.01),
+/// its seabed (kMoordynSeabed), its 10 m segments; a 30 s run-in. What the speed benchmarks
+/// (test/bench/dynamics_bench.cc) time against MoorDyn on the same model. MoorDyn's internal
+/// axial damping (BA −1) has no counterpart here.
+inline ChainModel MoordynReplicaModel() {
+  ChainModel model;
+  model.seabed = kMoordynSeabed;
+  model.run_in = 30.0;
+  return model;
+}
+
 /// The deck: node 1 the anchor at (span, 0, −depth), node n + 1 the fairlead at the origin.
 /// `solu` is the DYN's SOLU record (e.g. "SOLU,DIM"), `dt` TIME word 2, `tmax` TMAX.
 inline std::string ChainDeck(const ChainCase& c, double amplitude, const std::string& solu,

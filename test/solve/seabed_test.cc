@@ -45,16 +45,17 @@ double Omega() { return std::sqrt(kStiff * kArea / kNodeMass); }  // 14.0 rad/s
 double Penetration() { return kW / (kStiff * kD); }
 
 /// The deck: `seabed` the LIMI words 6 to 9 ("" the rigid limit), node codes `codes` (X, Y,
-/// Z of both nodes), then the SAOs `saos`; `diameter` the MATE DIAM.
+/// Z of both nodes), then the SAOs `saos`; `diameter` the MATE DIAM, `tolim` LIMI word 3 (the
+/// penetration over which the dashpot engages).
 std::string SeabedDeck(const std::string& seabed, const char* codes, const std::string& saos,
-                       double diameter = kD) {
+                       double diameter = kD, double tolim = 0.001) {
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "SEABED;\nPROB\n2,1,-3,,,,%.17g\nMATE\n1,,%.17g,%.17g,1,,,0,1e7,1\n"
-                "LIMI\n1,%.17g,.001,,1%s%s\nLLOC\n1,1,2\n"
+                "LIMI\n1,%.17g,%.17g,,1%s%s\nLLOC\n1,1,2\n"
                 "NODE\n1,,0,0,%.17g,%s\n2,,%.17g,0,%.17g,%s\nELEM\n1,1,2,,1,0,1,,0,%.17g\n",
-                kGrav, diameter, kW, kZb, seabed.empty() ? "" : ",", seabed.c_str(), kZb, codes, kL,
-                kZb, codes, kL);
+                kGrav, diameter, kW, kZb, tolim, seabed.empty() ? "" : ",", seabed.c_str(), kZb,
+                codes, kL, kZb, codes, kL);
   return std::string(buf) + saos + "END\n";
 }
 
@@ -166,7 +167,10 @@ void CheckBounce(double zeta) {
   char dyn[160];
   std::snprintf(dyn, sizeof dyn, "DYN\nTIME,%.17g,%.17g\nSOLU,RFB,,1e-12,1e-12,W13,50\n", h,
                 steps * h);
-  const SeabedRun run = RunDyn(SeabedDeck(SeabedWords(c, 0.0, 0.0), "1,1,0", dyn), false, c);
+  // TOLIM 0: the dashpot acts from the first penetration, so that the node is the linear
+  // oscillator from the start (DashpotEngagesOverTolim checks the engagement).
+  const SeabedRun run =
+      RunDyn(SeabedDeck(SeabedWords(c, 0.0, 0.0), "1,1,0", dyn, kD, 0.0), false, c);
   ASSERT_TRUE(run.ok);
   ASSERT_EQ(static_cast<int>(run.t.size()), steps + 1);
   // The contact force stays positive after the start (where it is 0), so the oscillator is
@@ -206,6 +210,52 @@ void CheckBounce(double zeta) {
 
 TEST(Seabed, UndampedBounceIsTheSpringOscillator) { CheckBounce(0.0); }
 TEST(Seabed, DampedBounceHasTheSeabedDampingRatio) { CheckBounce(0.1); }
+
+TEST(Seabed, DashpotEngagesOverTolim) {
+  // A node moving down through the seabed's surface at 1 m/s: the contact force is
+  // a·(k·p + c·s(p)·dp/dt), s rising linearly from 0 at p = 0 to 1 at p = TOLIM, so that it is
+  // continuous where the node reaches the seabed; the tangent carries its derivative.
+  const double c = 500.0, tolim = 0.004, speed = 1.0;
+  const std::string dyn = "DYN\nTIME,0.01,1\nSOLU,RFB,,1e-12,1e-12,W13,50\n";
+  auto cs = Load(SeabedDeck(SeabedWords(c, 0.0, 0.0), "1,1,0", dyn, kD, tolim));
+  ASSERT_TRUE(cs->built);
+  Summary failure;
+  std::optional<ForceModel> fm =
+      CreateForceModel(cs->model(), cs->sao(0), StaticContext{}, cs->built->state, &failure);
+  ASSERT_TRUE(fm) << Join(failure.messages);
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(6);
+  v[2] = v[5] = -speed;
+  fm->SetKinematics(&v, 0.0);
+  const Eigen::VectorXd x0 = fm->start_positions();
+  // The upward force on node 1 at penetration p, less its weight.
+  auto contact = [&](double p) {
+    Eigen::VectorXd x = x0, r;
+    x[2] = x[5] = kZb - p;
+    EXPECT_TRUE(fm->Residual(1.0, x, &r));
+    return r[2] + kW * kL / 2.0;
+  };
+  auto expected = [&](double p) {
+    const double s = p <= 0.0 ? 0.0 : std::min(p / tolim, 1.0);
+    return p <= 0.0 ? 0.0 : kArea * (kStiff * p + c * s * speed);
+  };
+  for (double p : {-1e-3, 0.0, 1e-9, 1e-6, 0.25 * tolim, 0.5 * tolim, tolim, 2.0 * tolim}) {
+    EXPECT_NEAR(contact(p), expected(p), 1e-9 * kW * kL) << "p " << p;
+  }
+  // Continuous at the surface: a nanometre in, the force is a nanometre's worth.
+  EXPECT_LT(contact(1e-9), 1e-9 / tolim * kArea * c * speed * 1.01 + 1e-9 * kArea * kStiff);
+  // The vertical tangent at p = TOLIM/2 is the force's derivative there, the dashpot's
+  // c·(dp/dt)/TOLIM·a with the spring's k·a.
+  Eigen::VectorXd x = x0;
+  x[2] = x[5] = kZb - 0.5 * tolim;
+  Eigen::VectorXd r;
+  ASSERT_TRUE(fm->Residual(1.0, x, &r));  // the kinematics of the force evaluation
+  SparseMatrix k = fm->MakeTangentMatrix();
+  ASSERT_TRUE(fm->Tangent(1.0, x, TangentOptions{}, &k));
+  const double dp = 1e-7;
+  const double slope = (contact(0.5 * tolim + dp) - contact(0.5 * tolim - dp)) / (2.0 * dp);
+  EXPECT_NEAR(slope, kArea * (kStiff + c * speed / tolim), 1e-6 * slope);
+  EXPECT_NEAR(k.coeff(2, 2), slope, 1e-6 * slope);
+}
 
 TEST(Seabed, FrictionStopsASlidingLineAtTheCoulombDistance) {
   const double mu = 0.5, vc = 0.01, v0 = 1.0, h = 1e-3, tmax = 0.4;
@@ -253,7 +303,7 @@ TEST(Seabed, BadWordsAreDeckErrors) {
   };
   for (const Case& c : cases) {
     std::string deck = SeabedDeck("", "1,1,0", "DEAD\n");
-    const std::string key = "LIMI\n1,-10,.001,,1\n";
+    const std::string key = "LIMI\n1,-10,0.001,,1\n";
     deck.replace(deck.find(key), key.size(), std::string("LIMI\n1,") + c.words + "\n");
     deck::Diagnostics diags("t.sdn");
     const deck::Deck d = deck::ReadDeck(deck, &diags);

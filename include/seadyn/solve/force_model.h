@@ -503,9 +503,12 @@ class ForceModel {
   void AddSeabedFriction(const SeabedContact& sc, double penetration, Eigen::VectorXd* r);
   void AddSeabedStiffness(const Eigen::VectorXd& x, double* v) const;
   /// The contact state of sc at x: penetration p (L, > 0 below), and the normal pressure per
-  /// area KBOT·p + CBOT·dp/dt (before the clip at 0).
+  /// area KBOT·p + s·CBOT·dp/dt (before the clip at 0), s = DashpotEngagement(p).
   void SeabedPressure(const SeabedContact& sc, const Eigen::VectorXd& x, double* p,
                       double* pressure) const;
+  /// The share of the seabed's dashpot at penetration p: 0 above the seabed, p/TOLIM over the
+  /// first TOLIM of penetration, then 1.
+  static double DashpotEngagement(const model::LimitSet& ls, double p);
 
   const model::Model* model_ = nullptr;
   model::State start_;
