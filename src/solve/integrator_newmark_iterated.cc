@@ -14,8 +14,10 @@ namespace {
 /// The DT estimate of this unconditionally stable method: this multiple of DIM's.
 constexpr double kImplicitEstimateFactor = 20.0;
 /// An iteration that leaves more than this fraction of the residual norm has K* re-formed at
-/// its end (doc/extensions.md, "The iterated Newmark's Newton iteration").
-constexpr double kPoorContraction = 0.5;
+/// its end (doc/extensions.md, "The iterated Newmark"): of 0.5, 0.2, 0.1 and 0.05, 0.05 took
+/// the fewest iterations on the OrcaFlex chain (WD0600 A1: 3.89, 3.48, 3.26 a step at 0.5,
+/// 0.1, 0.05), and re-forming at every iteration cost 40 % more time on WD0050.
+constexpr double kPoorContraction = 0.05;
 /// The line search halves a correction at most this many times.
 constexpr int kLineSearchCuts = 6;
 /// Armijo's sufficient decrease: ‖r(λ)‖ ≤ (1 − kArmijo·λ)‖r(0)‖.
@@ -24,8 +26,8 @@ constexpr double kArmijo = 1e-4;
 /// Newmark iterated to DNORM ≤ |DERR| and RNORM ≤ |RERR| by a damped semi-smooth Newton
 /// method (doc/extensions.md): K* factorised at the step's start and re-formed at the present
 /// iterate whenever a tension-only element went slack or taut since it was formed, or the last
-/// iteration left more than half of the residual; each correction is halved until the residual
-/// norm decreases (a backtracking line search). A step depends only on the State.
+/// iteration left more than kPoorContraction of the residual; each correction is halved until the
+/// residual norm decreases (a backtracking line search). A step depends only on the State.
 class NewmarkIteratedIntegrator final : public NewmarkIntegrator {
  public:
   TrialOutcome Try(const TrialStep& step, StepContext* context, StepReport* report,
