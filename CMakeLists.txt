@@ -330,6 +330,7 @@ if(NOT SEADYN_CORE_ONLY)
     add_rostest(test/ros/sim_time.test DEPENDENCIES seadyn_node)
     add_rostest(test/ros/failure.test DEPENDENCIES seadyn_node)
     add_rostest(test/ros/bare_rosrun.test DEPENDENCIES seadyn_node)
+    add_rostest(test/ros/tow_frame.test DEPENDENCIES seadyn_node)
   endif()
 
   install(TARGETS seadyn_ros seadyn_node seadyn_nodelet
