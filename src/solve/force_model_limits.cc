@@ -207,12 +207,14 @@ void ForceModel::SeabedPressure(const SeabedContact& sc, const Eigen::VectorXd& 
   *pressure = ls.seabed_stiffness * *p + ls.seabed_damping * DashpotEngagement(ls, *p) * pdot;
 }
 
-double ForceModel::DashpotEngagement(const model::LimitSet& ls, double p) {
+double ForceModel::DashpotEngagement(const model::LimitSet& ls, double p, double* slope) {
   // The dashpot engages linearly over the first TOLIM of penetration, so that the contact force
   // stays continuous when a node reaches the seabed moving (Newton's iteration cannot converge
   // on a force that jumps there).
+  const bool ramp = p > 0.0 && p < ls.tolerance;
+  if (slope != nullptr) *slope = ramp ? 1.0 / ls.tolerance : 0.0;
   if (!(p > 0.0)) return 0.0;
-  return ls.tolerance > 0.0 && p < ls.tolerance ? p / ls.tolerance : 1.0;
+  return ramp ? p / ls.tolerance : 1.0;
 }
 
 void ForceModel::AddSeabed(const Eigen::VectorXd& x, Eigen::VectorXd* r) {
@@ -282,10 +284,12 @@ void ForceModel::AddSeabedStiffness(const Eigen::VectorXd& x, double* v) const {
     if (!constraints_.free[static_cast<std::size_t>(c)]) continue;
     const model::LimitSet& ls = model_->limits[static_cast<std::size_t>(sc.limit_index)];
     double k = ls.seabed_stiffness;
-    if (kinematics_.moving && p > 0.0 && p < ls.tolerance) {
-      // The engaging dashpot's CBOT·(dp/dt)/TOLIM (negative while the node rises).
+    double slope = 0.0;
+    DashpotEngagement(ls, p, &slope);
+    if (kinematics_.moving && slope != 0.0) {
+      // The engaging dashpot's CBOT·(dp/dt)·ds/dp (negative while the node rises).
       const model::Gravity& g = model_->flags.gravity;
-      k += ls.seabed_damping * g.sign * kinematics_.velocities[c] / ls.tolerance;
+      k += ls.seabed_damping * g.sign * kinematics_.velocities[c] * slope;
     }
     v[assembly_.diagonal_slot[static_cast<std::size_t>(c)]] += k * sc.area;
   }

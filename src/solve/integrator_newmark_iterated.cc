@@ -1,6 +1,5 @@
 #include <cmath>
 #include <cstddef>
-#include <limits>
 #include <vector>
 
 #include "seadyn/solve/integrator_context.h"

@@ -61,19 +61,28 @@ TEST(RosLiveModel, TowedBodyStartsUpAtTheStaticState) {
   EXPECT_EQ(live->ForceAtNode(99, std::nullopt, {}), Eigen::Vector3d::Zero());
 }
 
-TEST(RosLiveModel, HeldAttachmentStepsAndResets) {
+/// The built-in towed-body deck with its tow point (node 11) attached and held where it starts
+/// (no INIT), and the inputs that hold it there.
+std::optional<LiveModel> HeldTowedBody(solve::StepInputs* in) {
   LiveOptions o;
   o.deck_text = Deck("towed_body_dynamic.sdn");
   o.attached_nodes = {11};
   o.apply_init = false;
   StartupReport r;
   std::optional<LiveModel> live = LiveModel::Create(o, &r);
-  ASSERT_TRUE(live);
-  solve::StepInputs in;
+  if (!live) return live;
   solve::StepInputs::Motion mo;
   mo.node = 11;
   mo.position = live->state().position(model::NodeId{11});
-  in.moved.push_back(mo);
+  in->moved.push_back(mo);
+  return live;
+}
+
+TEST(RosLiveModel, HeldAttachmentStepsAndResets) {
+  solve::StepInputs in;
+  std::optional<LiveModel> live = HeldTowedBody(&in);
+  ASSERT_TRUE(live);
+  const solve::StepInputs::Motion& mo = in.moved.front();
   const solve::StepReport rep = live->AdvanceTo(0.2, in);
   EXPECT_FALSE(rep.failed()) << (rep.messages.empty() ? "" : rep.messages.back());
   EXPECT_NEAR(live->time(), 0.2, 1e-12);
@@ -91,18 +100,9 @@ TEST(RosLiveModel, TheTowPointIsTheFirstMovedNodeOfTheDyn) {
 }
 
 TEST(RosLiveModel, TheTowPointForceSurvivesAPayoutGrowth) {
-  LiveOptions o;
-  o.deck_text = Deck("towed_body_dynamic.sdn");
-  o.attached_nodes = {11};
-  o.apply_init = false;
-  StartupReport r;
-  std::optional<LiveModel> live = LiveModel::Create(o, &r);
-  ASSERT_TRUE(live);
   solve::StepInputs in;
-  solve::StepInputs::Motion mo;
-  mo.node = 11;
-  mo.position = live->state().position(model::NodeId{11});
-  in.moved.push_back(mo);
+  std::optional<LiveModel> live = HeldTowedBody(&in);
+  ASSERT_TRUE(live);
   in.payout_rate = {400.0};  // in/s: element 10 grows past AMAXL = 336 within 1 s
   for (int k = 1; k <= 50 && live->model().element_count() == 10; ++k) {
     const solve::StepReport rep = live->AdvanceTo(0.02 * k, in);

@@ -51,6 +51,23 @@ std::string ReferencePath(const ChainCase& c, const char* motion) {
          "_Chain_ZZP1_" + motion + ".txt";
 }
 
+/// OrcaFlex's fairlead tension extremes (kN) of case `c` under `motion` ("A1", "A2").
+struct Reference {
+  double min_kn = 0.0;
+  double max_kn = 0.0;
+  bool ok = false;  ///< the file was read
+};
+
+Reference ReadExtremes(const ChainCase& c, const char* motion) {
+  Reference out;
+  std::vector<double> t, ref;
+  if (!orcaflex::ReadReference(ReferencePath(c, motion), &t, &ref) || ref.empty()) return out;
+  out.min_kn = *std::min_element(ref.begin(), ref.end());
+  out.max_kn = *std::max_element(ref.begin(), ref.end());
+  out.ok = true;
+  return out;
+}
+
 /// Runs DEAD then the DYN from −10 s to 20 s and takes the fairlead tension extremes over
 /// [0, 20] s (the reaction at the fairlead after every step).
 /// A variation of the integrator: HHT α (`alpha`, with γ = 1/2 − α and β = (1 − α)²/4).
@@ -111,11 +128,9 @@ TEST(DynamicsOrcaflex, FairleadTensionExtremesWithinThreePercent) {
   for (const ChainCase& c : kChainCases) {
     for (const auto& [motion, amplitude] :
          {std::pair<const char*, double>{"A1", 2.0}, {"A2", 5.0}}) {
-      std::vector<double> t, ref;
-      ASSERT_TRUE(orcaflex::ReadReference(ReferencePath(c, motion), &t, &ref))
-          << ReferencePath(c, motion);
-      const double ref_min = *std::min_element(ref.begin(), ref.end());
-      const double ref_max = *std::max_element(ref.begin(), ref.end());
+      const Reference of = ReadExtremes(c, motion);
+      ASSERT_TRUE(of.ok) << ReferencePath(c, motion);
+      const double ref_min = of.min_kn, ref_max = of.max_kn;
       for (DynamicMethod method : {DynamicMethod::kNewmarkIterated}) {
         // A2 at Δt 0.01 s: on this model (tension-only elements slackening on a rigid,
         // frictionless bottom, no damping of the axial modes) the trapezoidal rule's energy
@@ -175,10 +190,9 @@ TEST(DynamicsOrcaflex, ReferenceModelWithinThreePercent) {
     const orcaflex::ChainModel model = ReferenceModel(c);
     for (const auto& [motion, amplitude] :
          {std::pair<const char*, double>{"A1", 2.0}, {"A2", 5.0}}) {
-      std::vector<double> t, ref;
-      ASSERT_TRUE(orcaflex::ReadReference(ReferencePath(c, motion), &t, &ref));
-      const double ref_min = *std::min_element(ref.begin(), ref.end());
-      const double ref_max = *std::max_element(ref.begin(), ref.end());
+      const Reference of = ReadExtremes(c, motion);
+      ASSERT_TRUE(of.ok) << ReferencePath(c, motion);
+      const double ref_min = of.min_kn, ref_max = of.max_kn;
       const Extremes e = RunChain(c, amplitude, DynamicMethod::kNewmarkIterated, 0.05, {}, model);
       ASSERT_TRUE(e.ok) << c.name << " " << motion;
       std::printf("%-7s %-3s %9.1f %9.1f %9.1f %9.1f %+6.2f%% %+6.2f%%\n", c.name, motion, ref_min,
@@ -199,10 +213,9 @@ TEST(DynamicsOrcaflex, ReferenceModelTrapezoidalAtCoarseStepWithoutReductions) {
     const orcaflex::ChainModel model = ReferenceModel(c);
     for (const auto& [motion, amplitude] :
          {std::pair<const char*, double>{"A1", 2.0}, {"A2", 5.0}}) {
-      std::vector<double> t, ref;
-      ASSERT_TRUE(orcaflex::ReadReference(ReferencePath(c, motion), &t, &ref));
-      const double ref_min = *std::min_element(ref.begin(), ref.end());
-      const double ref_max = *std::max_element(ref.begin(), ref.end());
+      const Reference of = ReadExtremes(c, motion);
+      ASSERT_TRUE(of.ok) << ReferencePath(c, motion);
+      const double ref_min = of.min_kn, ref_max = of.max_kn;
       const Extremes e = RunChain(c, amplitude, DynamicMethod::kNewmarkIterated, 0.1, {}, model);
       ASSERT_TRUE(e.ok) << c.name << " " << motion;
       std::printf(
@@ -254,10 +267,9 @@ TEST(DynamicsOrcaflex, BenchConfigurationIsWithinThreePercent) {
   // MoorDyn's replica model, the trapezoidal rule at Δt 0.1 s): A1's fairlead extremes within
   // 3 %, with no step reduction, so that the speed is measured at the required accuracy.
   for (const ChainCase& c : kChainCases) {
-    std::vector<double> t, ref;
-    ASSERT_TRUE(orcaflex::ReadReference(ReferencePath(c, "A1"), &t, &ref));
-    const double ref_min = *std::min_element(ref.begin(), ref.end());
-    const double ref_max = *std::max_element(ref.begin(), ref.end());
+    const Reference of = ReadExtremes(c, "A1");
+    ASSERT_TRUE(of.ok) << ReferencePath(c, "A1");
+    const double ref_min = of.min_kn, ref_max = of.max_kn;
     const Extremes e =
         RunChain(c, 2.0, DynamicMethod::kNewmarkIterated, 0.1, {}, orcaflex::MoordynReplicaModel());
     ASSERT_TRUE(e.ok) << c.name;

@@ -507,8 +507,8 @@ class ForceModel {
   void SeabedPressure(const SeabedContact& sc, const Eigen::VectorXd& x, double* p,
                       double* pressure) const;
   /// The share of the seabed's dashpot at penetration p: 0 above the seabed, p/TOLIM over the
-  /// first TOLIM of penetration, then 1.
-  static double DashpotEngagement(const model::LimitSet& ls, double p);
+  /// first TOLIM of penetration, then 1; its derivative in p into `*slope` when given.
+  static double DashpotEngagement(const model::LimitSet& ls, double p, double* slope = nullptr);
 
   const model::Model* model_ = nullptr;
   model::State start_;
