@@ -35,14 +35,17 @@ struct Split {
   Vector3d ut = Vector3d::Zero();  ///< unit tangential velocity
 };
 
-Split SplitVelocity(const Vector3d& v, const Vector3d& n) {
+inline __attribute__((always_inline)) Split SplitVelocity(const Vector3d& v, const Vector3d& n) {
+  // |Vt| = |V·n| (n unit, or zero: then Vt is zero); one square root and two reciprocals (this
+  // runs for every element at every drag evaluation).
   Split s;
-  s.tangential = v.dot(n) * n;
+  const double vn = v.dot(n);
+  s.tangential = vn * n;
   s.normal = v - s.tangential;
   s.normal_speed = s.normal.norm();
-  s.tangential_speed = s.tangential.norm();
-  if (s.normal_speed > 0.0) s.un = s.normal / s.normal_speed;
-  if (s.tangential_speed > 0.0) s.ut = s.tangential / s.tangential_speed;
+  s.tangential_speed = std::abs(vn);
+  if (s.normal_speed > 0.0) s.un = s.normal * (1.0 / s.normal_speed);
+  if (s.tangential_speed > 0.0) s.ut = s.tangential * (1.0 / s.tangential_speed);
   return s;
 }
 
@@ -339,6 +342,11 @@ Matrix3d LineDragVelocityJacobian(const Vector3d& axis, const Vector3d& velocity
   const auto& [l, n, s, re_per_speed] = *f;
   const double k = 0.5 * fluid.density * diameter * l;
   const Matrix3d jac = LineVelocityJacobian(s, n, re_per_speed, c);
+  // Without Reynolds slopes jac is symmetric entry for entry (sums of outer products of one
+  // vector with itself): its symmetric part is itself, exactly.
+  if (c.dcn_dren == 0.0 && c.dcn_dret == 0.0 && c.dct_dren == 0.0 && c.dct_dret == 0.0) {
+    return k * jac;
+  }
   return (0.5 * k) * (jac + jac.transpose());
 }
 

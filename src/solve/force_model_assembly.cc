@@ -172,25 +172,27 @@ void ForceModel::ScatterElementBlock(int e, const Eigen::Matrix3d& block, double
                                      double* v) const {
   const ElementData& d = elements_[static_cast<std::size_t>(e)];
   const ElementSlots& s = assembly_.element_slots[static_cast<std::size_t>(e)];
-  const std::vector<bool>& free = constraints_.free;
-  const auto is_free = [&](int c) { return free[static_cast<std::size_t>(c)]; };
+  const DofMap& dofs = constraints_.dofs;
   const int a3 = 3 * d.a;
   const int b3 = 3 * d.b;
+  // The ends' free components, read once (this runs for every element at every tangent).
+  const bool fa[3] = {dofs.is_free(a3), dofs.is_free(a3 + 1), dofs.is_free(a3 + 2)};
+  const bool fb[3] = {dofs.is_free(b3), dofs.is_free(b3 + 1), dofs.is_free(b3 + 2)};
   int q = 0;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j <= i; ++j, ++q) {
-      if (is_free(a3 + i) && is_free(a3 + j)) v[s.da[static_cast<std::size_t>(q)]] += block(i, j);
-      if (is_free(b3 + i) && is_free(b3 + j)) v[s.db[static_cast<std::size_t>(q)]] += block(i, j);
+      if (fa[i] && fa[j]) v[s.da[static_cast<std::size_t>(q)]] += block(i, j);
+      if (fb[i] && fb[j]) v[s.db[static_cast<std::size_t>(q)]] += block(i, j);
     }
   }
   if (d.a == d.b) return;
-  const int lo3 = 3 * std::min(d.a, d.b);
-  const int hi3 = 3 * std::max(d.a, d.b);
+  const bool* f_hi = d.a > d.b ? fa : fb;
+  const bool* f_lo = d.a > d.b ? fb : fa;
   for (int i = 0; i < 3; ++i) {
-    if (!is_free(hi3 + i)) continue;
+    if (!f_hi[i]) continue;
     for (int j = 0; j < 3; ++j) {
       // Entry (hi i, lo j) of the off-diagonal node block off_sign·block (block symmetric).
-      if (is_free(lo3 + j)) v[s.off[static_cast<std::size_t>(3 * i + j)]] += off_sign * block(i, j);
+      if (f_lo[j]) v[s.off[static_cast<std::size_t>(3 * i + j)]] += off_sign * block(i, j);
     }
   }
 }
@@ -230,7 +232,7 @@ bool ForceModel::EvaluateElement(int e, const Eigen::VectorXd& x, ElementResult*
       physics::StraightElement(x1, x2, d.l0, *d.law, d.compression, stiffness);
   out->f1 = s.f1;
   out->f2 = s.f2;
-  out->k = s.k;
+  if (stiffness) out->k = s.k;  // (left as it was without: nothing reads it then)
   out->tension = s.tension;
   out->length = s.length;
   out->direction = s.direction;
@@ -297,8 +299,12 @@ bool ForceModel::AddElementForces(const Eigen::VectorXd& x, Eigen::VectorXd* r, 
     if (!EvaluateElement(e, x, &er, why, /*stiffness=*/false)) return false;
     r->segment<3>(3 * d.a) += er.f1;
     r->segment<3>(3 * d.b) += er.f2;
-    assembly_.node_force_scale[d.a] += er.f1.norm();
-    assembly_.node_force_scale[d.b] += er.f2.norm();
+    // A straight element's end forces are ±T n: |f| = |T| without a square root.
+    const bool along = er.straight && !er.degenerate;
+    const double f1 = along ? std::abs(er.tension) : er.f1.norm();
+    const double f2 = along ? f1 : er.f2.norm();
+    assembly_.node_force_scale[d.a] += f1;
+    assembly_.node_force_scale[d.b] += f2;
     assembly_.element_tension[static_cast<std::size_t>(e)] = er.tension;
   }
   return true;

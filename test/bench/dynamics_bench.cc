@@ -4,12 +4,13 @@
 // 170 segments of 10 m), under the A1 heave (2 m, 10 s) ramped in over 10 s of a 30 s run-in
 // and continued for 3600 s of simulated time from the DEAD equilibrium:
 //  - BM_NewmarkCoarse/N: iterated implicit Newmark (ours), trapezoidal rule (β 1/4, γ 1/2), at
-//    Δt = 0.1 s, RERR 1e-4, DERR −1e-5: the speed figure, at the accuracy
-//    test/solve/dynamics_orcaflex_test.cc (BenchConfigurationIsWithinThreePercent) checks;
+//    Δt = 0.1 s, RERR 1e-4, DERR −1e-5, at the accuracy test/solve/dynamics_orcaflex_test.cc
+//    (BenchConfigurationIsWithinThreePercent) checks;
 //  - BM_Newmark/N: the same at Δt = 0.05 s;
-//  - BM_NewmarkHht/N, BM_NewmarkHhtFine/N: at Δt = 0.1 / 0.05 s with HHT α = −0.05 (ALPNEW;
-//    γ = 1/2 − α, β = (1 − α)²/4), the small numerical damping of the unresolved axial modes
-//    (EA/l ≈ 1.7e8 N/m against M/(βΔt²) ≈ 6e6 N/m);
+//  - BM_NewmarkHht/N (the speed figure, checked by the same test), BM_NewmarkHhtFine/N: at
+//    Δt = 0.1 / 0.05 s with HHT α = −0.05 (ALPNEW; γ = 1/2 − α, β = (1 − α)²/4), the small
+//    numerical damping of the unresolved axial modes (EA/l ≈ 1.7e8 N/m against
+//    M/(βΔt²) ≈ 6e6 N/m);
 //  - BM_Dim/N: DIM at its own estimated stable step (DT ≤ 0);
 // each reported as the real-time factor (counter rt_factor = simulated / CPU seconds), with the
 // step count, µs a step, Newton/corrector iterations a step and step reductions. Setup

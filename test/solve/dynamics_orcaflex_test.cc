@@ -263,24 +263,29 @@ TEST(DynamicsOrcaflex, MoordynDefaultSeabedRuns) {
 }
 
 TEST(DynamicsOrcaflex, BenchConfigurationIsWithinThreePercent) {
-  // The configuration test/bench/dynamics_bench.cc times for its speed figure (BM_NewmarkCoarse:
-  // MoorDyn's replica model, the trapezoidal rule at Δt 0.1 s): A1's fairlead extremes within
-  // 3 %, with no step reduction, so that the speed is measured at the required accuracy.
-  for (const ChainCase& c : kChainCases) {
-    const Reference of = ReadExtremes(c, "A1");
-    ASSERT_TRUE(of.ok) << ReferencePath(c, "A1");
-    const double ref_min = of.min_kn, ref_max = of.max_kn;
-    const Extremes e =
-        RunChain(c, 2.0, DynamicMethod::kNewmarkIterated, 0.1, {}, orcaflex::MoordynReplicaModel());
-    ASSERT_TRUE(e.ok) << c.name;
-    std::printf(
-        "%-7s A1 MoorDyn's replica, trapezoidal, dt 0.1: min %+6.2f%% max %+6.2f%%"
-        " (%d steps, %.2f iterations a step, %ld reductions)\n",
-        c.name, 100.0 * (e.min_kn / ref_min - 1.0), 100.0 * (e.max_kn / ref_max - 1.0), e.steps,
-        e.iterations_per_step(), e.reductions);
-    EXPECT_EQ(e.reductions, 0) << c.name;
-    EXPECT_NEAR(e.max_kn / ref_max, 1.0, 0.03) << c.name;
-    EXPECT_NEAR(e.min_kn / ref_min, 1.0, 0.03) << c.name;
+  // The configurations test/bench/dynamics_bench.cc times for its speed figures (MoorDyn's
+  // replica model at Δt 0.1 s: BM_NewmarkCoarse, the trapezoidal rule, and BM_NewmarkHht, HHT
+  // α −0.05): A1's fairlead extremes within 3 %, with no step reduction, so that the speed is
+  // measured at the required accuracy.
+  for (const double alpha : {0.0, -0.05}) {
+    for (const ChainCase& c : kChainCases) {
+      const Reference of = ReadExtremes(c, "A1");
+      ASSERT_TRUE(of.ok) << ReferencePath(c, "A1");
+      const double ref_min = of.min_kn, ref_max = of.max_kn;
+      Variant var;
+      var.alpha = alpha;
+      const Extremes e = RunChain(c, 2.0, DynamicMethod::kNewmarkIterated, 0.1, var,
+                                  orcaflex::MoordynReplicaModel());
+      ASSERT_TRUE(e.ok) << c.name;
+      std::printf(
+          "%-7s A1 MoorDyn's replica, alpha %5.2f, dt 0.1: min %+6.2f%% max %+6.2f%%"
+          " (%d steps, %.2f iterations a step, %ld reductions)\n",
+          c.name, alpha, 100.0 * (e.min_kn / ref_min - 1.0), 100.0 * (e.max_kn / ref_max - 1.0),
+          e.steps, e.iterations_per_step(), e.reductions);
+      EXPECT_EQ(e.reductions, 0) << c.name << " alpha " << alpha;
+      EXPECT_NEAR(e.max_kn / ref_max, 1.0, 0.03) << c.name << " alpha " << alpha;
+      EXPECT_NEAR(e.min_kn / ref_min, 1.0, 0.03) << c.name << " alpha " << alpha;
+    }
   }
 }
 

@@ -187,6 +187,125 @@ TEST(SparseSolverTest, FailedFactorisationIsNotUsedAndTheNextOneRecovers) {
   EXPECT_LT(r.norm(), 1e-13);
 }
 
+/// A symmetric matrix on a random graph of `nodes` nodes (a ring with random chords: fill),
+/// its node blocks dense but for a few entries left out of the pattern, diagonally dominant
+/// (SPD) unless `shift` moves the diagonal down. Lower triangle; `n` components (n ≤ 3·nodes:
+/// the last node's block is cut to n).
+SparseMatrix RandomBlockGraph(int nodes, int n, unsigned seed, double shift) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::pair<int, int>> edges;
+  for (int a = 0; a + 1 < nodes; ++a) edges.emplace_back(a + 1, a);
+  for (int k = 0; k < nodes / 3; ++k) {
+    const int a = static_cast<int>(rng() % nodes), b = static_cast<int>(rng() % nodes);
+    if (a != b) edges.emplace_back(std::max(a, b), std::min(a, b));
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<Eigen::Triplet<double, int>> t;
+  std::vector<double> row_sum(static_cast<std::size_t>(n), 0.0);
+  auto put = [&](int r, int c, double v) {
+    if (r >= n || c >= n) return;
+    if (rng() % 7 == 0) return;  // not in the pattern
+    t.emplace_back(r, c, v);
+    row_sum[static_cast<std::size_t>(r)] += std::abs(v);
+    row_sum[static_cast<std::size_t>(c)] += std::abs(v);
+  };
+  for (const auto& [a, b] : edges) {
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) put(3 * a + i, 3 * b + j, u(rng));
+    }
+  }
+  for (int a = 0; a < nodes; ++a) {
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < i; ++j) put(3 * a + i, 3 * a + j, u(rng));
+    }
+  }
+  for (int c = 0; c < n; ++c)
+    t.emplace_back(c, c, 1.0 + row_sum[static_cast<std::size_t>(c)] - shift);
+  SparseMatrix k(n, n);
+  k.setFromTriplets(t.begin(), t.end());
+  k.makeCompressed();
+  return k;
+}
+
+/// The pivots d of the scalar LDLᵀ (no pivoting) of the dense symmetric `a` in the order
+/// `order` (pivot k is component order[k]).
+std::vector<double> ScalarPivots(const Eigen::MatrixXd& a, const std::vector<int>& order) {
+  const int n = static_cast<int>(a.rows());
+  Eigen::MatrixXd p(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) p(i, j) = a(order[i], order[j]);
+  }
+  std::vector<double> d(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    d[static_cast<std::size_t>(k)] = p(k, k);
+    for (int i = k + 1; i < n; ++i) {
+      const double l = p(i, k) / p(k, k);
+      for (int j = k + 1; j < n; ++j) p(i, j) -= l * p(k, j);
+    }
+  }
+  return d;
+}
+
+TEST(SparseSolverTest, BlockFactorisationWithFillSolvesLikeDense) {
+  // Random graphs with fill and entries missing inside the node blocks, SPD and indefinite,
+  // a size a multiple of 3 and two that are not (padded with virtual components).
+  for (const int n : {120, 119, 118}) {
+    for (const double shift : {0.0, 2.5}) {
+      const SparseMatrix k = RandomBlockGraph(40, n, 31u + static_cast<unsigned>(n), shift);
+      const Eigen::MatrixXd dense =
+          Eigen::MatrixXd(SparseMatrix(k.selfadjointView<Eigen::Lower>()));
+      Eigen::VectorXd b(n);
+      for (int i = 0; i < n; ++i) b[i] = std::sin(1.3 * i) + 0.2;
+      SparseSolver s(PivotPolicy::kIndefinite);
+      ASSERT_TRUE(s.Factorize(k).ok()) << "n " << n << " shift " << shift;
+      EXPECT_GT(s.factor_nonzeros(), static_cast<long>(k.nonZeros()) - k.rows());  // fill
+      Eigen::VectorXd x;
+      ASSERT_TRUE(s.Solve(b, &x));
+      const Eigen::VectorXd xd = dense.lu().solve(b);
+      EXPECT_LT((x - xd).norm(), 1e-10 * xd.norm()) << "n " << n << " shift " << shift;
+      // The pivots' signs are the scalar LDLᵀ's in the solver's order: an SPD matrix passes
+      // the definite policy, and an indefinite one fails at its first negative scalar pivot.
+      const std::vector<int>& order = s.pivot_order();
+      ASSERT_EQ(order.size(), static_cast<std::size_t>(n));
+      const std::vector<double> d = ScalarPivots(dense, order);
+      const auto negative = std::find_if(d.begin(), d.end(), [](double v) { return v < 0.0; });
+      SparseSolver definite;
+      const FactorResult f = definite.Factorize(k);
+      if (negative == d.end()) {
+        EXPECT_TRUE(f.ok()) << "n " << n << " shift " << shift;
+      } else {
+        const std::size_t at = static_cast<std::size_t>(negative - d.begin());
+        EXPECT_EQ(f.status, FactorStatus::kNegativePivot) << "n " << n << " shift " << shift;
+        EXPECT_EQ(f.component, order[at]);
+        EXPECT_NEAR(f.pivot, *negative, 1e-9 * std::abs(*negative));
+      }
+    }
+  }
+}
+
+TEST(SparseSolverTest, PaddedSizeReportsOnlyRealComponents) {
+  // 7 components: nodes 0 and 1 whole, node 2 only its X; component 6 (node 3, X) singular.
+  SparseMatrix k = Chain(3);
+  SparseMatrix cut = k.topLeftCorner(7, 7);
+  cut.makeCompressed();
+  for (int c = 0; c < cut.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(cut, c); it; ++it) {
+      if (it.row() == 6 || it.col() == 6) it.valueRef() = 0.0;
+    }
+  }
+  SparseSolver s;
+  const FactorResult f = s.Factorize(cut);
+  EXPECT_EQ(f.status, FactorStatus::kSingular);
+  EXPECT_EQ(f.component, 6);
+  const std::vector<int>& order = s.pivot_order();
+  ASSERT_EQ(order.size(), 7u);
+  std::vector<int> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (int c = 0; c < 7; ++c) EXPECT_EQ(sorted[static_cast<std::size_t>(c)], c);
+}
+
 /// `k` (lower triangle) with its nodes renumbered: node i becomes node_of[i].
 SparseMatrix Renumbered(const SparseMatrix& k, const std::vector<int>& node_of) {
   std::vector<Eigen::Triplet<double, int>> t;

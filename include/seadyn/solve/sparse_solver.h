@@ -6,18 +6,24 @@
 /// so neither the answer nor the cost depends on the node numbering (unlike SEADYN's banded
 /// SLVBAN: section 9's numbering advice is unnecessary).
 ///
-/// Analyze computes the ordering, the permuted upper-triangle pattern PKPᵀ (each entry with the
-/// slot of its value in the input's value array, read in place), the elimination tree and the
-/// pattern of L, and allocates every buffer. Factorize (new values in the same pattern) and Solve
-/// then allocate nothing and cost O(nnz(L)) operations: linear in the element count for cable
-/// structures.
+/// The matrices are made of 3x3 node blocks, and the factorisation works on them: L is unit
+/// block lower triangular with dense 3x3 blocks, D block diagonal, each diagonal block the
+/// Schur complement of its node, factorised in turn as l d lᵀ (unit lower l, diagonal d) in
+/// the node's component order. Its pivots d are those of the scalar LDLᵀ with the same order
+/// (the block elimination is the scalar one grouped), so failures are detected and reported
+/// per component as below. A matrix whose size is not a multiple of 3 is padded to one with
+/// virtual identity components, which never fail and are not reported.
+///
+/// Analyze computes the ordering, the permuted upper block pattern PKPᵀ (each entry with the
+/// slots of its values in the input's value array, read in place), the elimination tree and
+/// the pattern of L, and allocates every buffer. Factorize (new values in the same pattern)
+/// and Solve then allocate nothing and cost O(nnz(L)) operations: linear in the element count
+/// for cable structures.
 ///
 /// The ordering is AMD on the node graph (node i adjacent to node j when any entry of block
-/// (i, j) is in the pattern), each node's three components kept together in order: the
-/// matrices are made of 3x3 node blocks, so this gives the same fill as ordering the 3NN
-/// components, about 50 times faster (Eigen's AMD on the component graph of a 1,000-element
-/// line takes 20 ms, more than a whole MNR solution). A matrix whose size is not a multiple of
-/// 3 is ordered by AMD on its components.
+/// (i, j) is in the pattern), each node's three components kept together in order: the same
+/// fill as ordering the 3NN components, about 50 times faster (Eigen's AMD on the component
+/// graph of a 1,000-element line takes 20 ms, more than a whole MNR solution).
 ///
 /// Failure detection: a pivot d_k of L D Lᵀ = P K Pᵀ is singular when |d_k| ≤ 1e-11·s_k and
 /// negative when d_k < −1e-11·s_k, s_k = max(|K_ii|, 1e-30·max_j |K_jj|) with i the component
@@ -31,6 +37,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -139,25 +146,42 @@ class SparseSolver {
   bool factorized() const { return factorized_; }
   /// The elimination order: pivot k is component pivot_order()[k] (for tests).
   const std::vector<int>& pivot_order() const { return order_; }
-  /// Entries of L below its unit diagonal (the fill: for tests and benchmarks).
-  long factor_nonzeros() const { return lp_.empty() ? 0 : static_cast<long>(lp_.back()); }
+  /// Entries of L below its unit diagonal, counted as scalars: 3 in each node's diagonal block
+  /// and 9 in each off-diagonal block (the fill: for tests and benchmarks).
+  long factor_nonzeros() const {
+    return lp_.empty() ? 0 : 3L * blocks_ + 9L * static_cast<long>(lp_.back());
+  }
 
  private:
+  /// A 3x3 block of P K Pᵀ: the slot in the input's value array of each entry (row-major),
+  /// −1 where the pattern has none.
+  using BlockSlots = std::array<int, 9>;
+
+  /// Factorises node block `kb`'s Schur complement `dk` (row-major 3x3) into dinv_ with the
+  /// pivot checks of the file comment; false with `*result` at the first failing pivot.
+  bool FactorDiagonal(int kb, const double* dk, const double* kv, double max_diag,
+                      FactorResult* result);
+
   PivotPolicy policy_;
   bool analyzed_ = false;
   bool factorized_ = false;
   int n_ = 0;
+  int blocks_ = 0;  // node blocks (⌈n/3⌉)
   long input_nonzeros_ = 0;
-  std::vector<int> order_;      // pivot k → component
-  std::vector<int> new_index_;  // component → pivot
+  std::vector<int> order_;      // pivot k → component (the real ones)
+  std::vector<int> position_;   // component → its position in the permuted vector
+  std::vector<int> component_;  // position → component, −1 for the padding's virtual ones
   std::vector<int> diag_slot_;  // component → its diagonal's slot in the input values, or −1
-  // The pattern of P K Pᵀ, upper triangle, compressed columns, and for each of its entries the
-  // slot of its value in the input's value array (read in place: no copy of the values).
-  std::vector<int> ap_, ai_, src_;
-  // The factor: elimination tree, L by columns (unit diagonal not stored), D.
+  // The pattern of P K Pᵀ: each node block's diagonal block, and its upper off-diagonal blocks
+  // by block columns, with the slots of their values in the input (read in place).
+  std::vector<BlockSlots> diag_src_;
+  std::vector<int> ap_, ai_;
+  std::vector<BlockSlots> src_;
+  // The factor: elimination tree, L by block columns (unit diagonal blocks not stored; each
+  // block column-major), D's blocks inverted (column-major).
   std::vector<int> parent_, lp_, li_;
-  std::vector<double> lx_, d_;
-  // Workspaces of the numeric factorisation and the solve.
+  std::vector<double> lx_, dinv_;
+  // Workspaces of the numeric factorisation (3x3 blocks) and the solve.
   std::vector<int> lnz_, flag_, pattern_;
   std::vector<double> y_;
   Eigen::VectorXd w_;
