@@ -87,6 +87,7 @@ set(SEADYN_CORE_SOURCES
   src/physics/drag.cc
   src/physics/time_function.cc
   src/physics/user_models.cc
+  src/physics/rotation.cc
   src/deck/user_records.cc
   src/model/model.cc
   src/model/environment.cc
@@ -103,6 +104,8 @@ set(SEADYN_CORE_SOURCES
   src/solve/force_model_drag.cc
   src/solve/force_model_limits.cc
   src/solve/force_model_setup.cc
+  src/solve/force_model_rigid.cc
+  src/solve/rigid_bodies.cc
   src/solve/sparse_solver.cc
   src/solve/static_solver.cc
   src/solve/viscous_relaxation.cc
@@ -167,11 +170,13 @@ set(SEADYN_CORE_TEST_SOURCES
   test/physics/drag_test.cc
   test/physics/time_function_test.cc
   test/physics/user_models_test.cc
+  test/physics/rotation_test.cc
   test/deck/user_records_test.cc
   test/model/builder_test.cc
   test/model/environment_test.cc
   test/model/subanalysis_builder_test.cc
   test/solve/force_model_test.cc
+  test/solve/rigid_bodies_test.cc
   test/solve/sparse_solver_test.cc
   test/solve/static_solver_test.cc
   test/solve/static_options_test.cc

@@ -395,6 +395,15 @@ void SubanalysisReader::ReadFixity() {
                      "direction " + Num(nc.direction) + " is not 1, 2 or 3 (X, Y, Z)");
         continue;
       }
+      if (model_.nodes[static_cast<std::size_t>(nc.node - 1)].role == NodeRole::kSlave) {
+        // 7.1.4 and 7.1.5: "Do not FIX (FREE) any components of a slave node."
+        errors_.Word(rec.raw, label, word, "CODE",
+                     "node " + Num(nc.node) + " is a slave of node " +
+                         Num(model_.nodes[static_cast<std::size_t>(nc.node - 1)].master.number) +
+                         ": its components follow its body, and cannot be " +
+                         (is_free ? "freed" : "fixed"));
+        continue;
+      }
       sub_.fixity.push_back({3 * (nc.node - 1) + nc.direction - 1, ToConstraint(rec.code)});
     }
   }

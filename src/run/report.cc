@@ -88,6 +88,7 @@ std::string FrameText(const model::Model& m, const AnalysisResult& a, std::size_
     for (const solve::Reaction& r : f.reactions) {
       out += Pad(std::to_string(r.node.number), 9);
       for (int c = 0; c < 3; ++c) out += Pad(common::FormatGNoNegativeZero(r.force[c]), 13);
+      if (r.moment) out += "  moment (F*L) about the body's reference point";
       out += "\n";
     }
   }

@@ -115,6 +115,7 @@ Json FrameJson(const model::Model& m, const Frame& f) {
     Json j;
     j["id"] = r.node.number;
     j["f"] = Vec3(r.force);
+    if (r.moment) j["moment"] = true;  // a rigid body's angle node: f is a moment (F·L)
     reactions.push_back(std::move(j));
   }
   frame["reactions"] = std::move(reactions);

@@ -69,7 +69,10 @@ void ForceModel::RebuildDofs() {
   free.resize(static_cast<std::size_t>(nc));
   for (int c = 0; c < nc; ++c) {
     free[static_cast<std::size_t>(c)] =
-        constraints_.fixity[static_cast<std::size_t>(c)] == Constraint::kFree && !is_prescribed(c);
+        constraints_.fixity[static_cast<std::size_t>(c)] == Constraint::kFree &&
+        !is_prescribed(c) &&
+        !(c < static_cast<int>(constraints_.held_by_body.size()) &&
+          constraints_.held_by_body[static_cast<std::size_t>(c)]);
   }
   constraints_.dofs.Assign(free);
 }
@@ -94,6 +97,7 @@ void ForceModel::ApplyPrescribed(double load_factor, Eigen::VectorXd* x) const {
     if (p.motion != model::MotionCode::kDisplacement) continue;  // MODE: held at the start
     (*x)[p.component] = p.start + RampFactor(p.ramp, load_factor) * p.amplitude;
   }
+  rigid_.Position(x);  // the slaves follow their bodies
 }
 
 bool ForceModel::EvaluateTfun(int index, double time, physics::TimeFunctionValue* out,
@@ -213,7 +217,12 @@ double ForceModel::LastMaxTension() const {
 
 std::vector<Reaction> ForceModel::Reactions(const Eigen::VectorXd& r) const {
   std::vector<Reaction> out;
+  std::vector<int> body_of_angle(static_cast<std::size_t>(model_->node_count()), -1);
+  for (std::size_t b = 0; b < rigid_.bodies().size(); ++b) {
+    body_of_angle[static_cast<std::size_t>(rigid_.bodies()[b].angle)] = static_cast<int>(b);
+  }
   for (int n = 0; n < model_->node_count(); ++n) {
+    if (rigid_.slave_index(n) >= 0) continue;  // its force is its body's
     bool any = false;
     Reaction rc;
     rc.node = model::NodeId::FromIndex(n);
@@ -223,6 +232,14 @@ std::vector<Reaction> ForceModel::Reactions(const Eigen::VectorXd& r) const {
         any = true;
         rc.force[j] = -r[c];
       }
+    }
+    const int b = body_of_angle[static_cast<std::size_t>(n)];
+    if (any && b >= 0) {
+      // A held angle: the constraint's generalised force on θ as the moment about the body's
+      // reference point (doc/readings.md), at its held components.
+      const Eigen::Vector3d m = rigid_.Moment(b, rc.force);
+      for (int j = 0; j < 3; ++j) rc.force[j] = constraints_.dofs.is_free(3 * n + j) ? 0.0 : m[j];
+      rc.moment = true;
     }
     if (any) out.push_back(rc);
   }
@@ -238,6 +255,7 @@ model::State ForceModel::MakeState(double load_factor, const Eigen::VectorXd& x)
     s.unstretched_lengths[e] = elements_[static_cast<std::size_t>(e)].l0;
     s.active[static_cast<std::size_t>(e)] = elements_[static_cast<std::size_t>(e)].active;
   }
+  rigid_.Position(&s.positions);  // the slaves where their bodies put them
   Tensions(x, &s.tensions);
   // The fixity persists (FIX/FREE, limits); MOVE components keep their own code in the
   // fixity, which is the code before the MOVE superseded it (7.1.9 note 6).

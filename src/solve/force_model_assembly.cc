@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "seadyn/model/environment.h"
@@ -96,18 +97,40 @@ void ForceModel::BuildPattern() {
   // 3n + j .. 3n + 2 of its own block, then the three rows of each neighbour.
   const int nn = model_->node_count();
   const int nc = component_count();
-  std::vector<int> start(static_cast<std::size_t>(nn) + 1, 0);
+  // The node pairs coupled: each element's ends and, for an end on a rigid body, its body's
+  // pair in its place (every two of the nodes the element's kinematics involves), and each
+  // body's own pair.
+  std::vector<std::pair<int, int>> pairs;
+  pairs.reserve(elements_.size());
   for (const ElementData& d : elements_) {
-    if (d.a != d.b) ++start[static_cast<std::size_t>(std::min(d.a, d.b)) + 1];
+    if (d.a != d.b) pairs.emplace_back(std::min(d.a, d.b), std::max(d.a, d.b));
+    if (rigid_.empty() || (rigid_.slave_index(d.a) < 0 && rigid_.slave_index(d.b) < 0)) continue;
+    std::vector<int> nodes;
+    for (const int n : {d.a, d.b}) {
+      const int s = rigid_.slave_index(n);
+      if (s < 0) {
+        nodes.push_back(n);
+        continue;
+      }
+      const RigidBodies::Body& b = rigid_.bodies()[static_cast<std::size_t>(
+          rigid_.slaves()[static_cast<std::size_t>(s)].body)];
+      nodes.push_back(b.position);
+      nodes.push_back(b.angle);
+    }
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      for (std::size_t j = 0; j < nodes.size(); ++j) {
+        if (nodes[i] < nodes[j]) pairs.emplace_back(nodes[i], nodes[j]);
+      }
+    }
   }
+  for (const RigidBodies::Body& b : rigid_.bodies()) pairs.emplace_back(b.position, b.angle);
+  std::vector<int> start(static_cast<std::size_t>(nn) + 1, 0);
+  for (const auto& [lo, hi] : pairs) ++start[static_cast<std::size_t>(lo) + 1];
   for (int n = 0; n < nn; ++n) start[n + 1] += start[n];
   std::vector<int> neighbours(static_cast<std::size_t>(start[nn]));
   {
     std::vector<int> fill(start.begin(), start.end() - 1);
-    for (const ElementData& d : elements_) {
-      if (d.a == d.b) continue;
-      neighbours[static_cast<std::size_t>(fill[std::min(d.a, d.b)]++)] = std::max(d.a, d.b);
-    }
+    for (const auto& [lo, hi] : pairs) neighbours[static_cast<std::size_t>(fill[lo]++)] = hi;
   }
   // Sort and deduplicate each node's list in place (parallel elements share a block).
   std::vector<int> count(static_cast<std::size_t>(nn), 0);
@@ -248,8 +271,9 @@ bool ForceModel::Residual(double load_factor, const Eigen::VectorXd& x, Eigen::V
   return Residual(FactorsAt(load_factor), x, r, why);
 }
 
-bool ForceModel::Residual(const LoadFactors& f, const Eigen::VectorXd& x, Eigen::VectorXd* r,
+bool ForceModel::Residual(const LoadFactors& f, const Eigen::VectorXd& x_in, Eigen::VectorXd* r,
                           std::string* why) {
+  const Eigen::VectorXd& x = Kinematic(x_in);  // the slaves where their bodies put them
   const int nc = component_count();
   if (r->size() != nc) r->resize(nc);
   *r = f.gravity * loads_.gravity;
@@ -274,6 +298,7 @@ bool ForceModel::Residual(const LoadFactors& f, const Eigen::VectorXd& x, Eigen:
     r->setZero();
     return false;
   }
+  FoldSlaves(r);
   if (!r->allFinite()) {
     if (why != nullptr) {
       int c = 0;
@@ -312,11 +337,13 @@ bool ForceModel::AddElementForces(const Eigen::VectorXd& x, Eigen::VectorXd* r, 
 
 SparseMatrix ForceModel::MakeTangentMatrix() const { return *assembly_.pattern; }
 
-bool ForceModel::Tangent(double /*load_factor*/, const Eigen::VectorXd& x,
+bool ForceModel::Tangent(double load_factor, const Eigen::VectorXd& x_in,
                          const TangentOptions& options, SparseMatrix* k, std::string* why) {
+  const Eigen::VectorXd& x = Kinematic(x_in);
   double* v = k->valuePtr();
   const int nnz = static_cast<int>(k->nonZeros());
   std::fill(v, v + nnz, 0.0);
+  if (!AddRigidCurvature(load_factor, x, v, why)) return false;
   if (!AddElementStiffness(x, options, v, why)) return false;
   if (!seabed_.contacts.empty()) AddSeabedStiffness(x, v);
   if (options.damping > 0.0) AddNumericalDamping(options.damping, v);
@@ -363,6 +390,11 @@ bool ForceModel::AddElementStiffness(const Eigen::VectorXd& x, const TangentOpti
         }
       }
     }
+    if (!rigid_.empty() && (rigid_.slave_index(d.a) >= 0 || rigid_.slave_index(d.b) >= 0)) {
+      // An end on a rigid body: the blocks of its pair (and their diagonals for DMU).
+      ScatterRigidElement(e, ke, v, &diagonal);
+      continue;
+    }
     for (int q = 0; q < 3; ++q) {
       diagonal[3 * d.a + q] += ke(q, q);
       diagonal[3 * d.b + q] += ke(q, q);
@@ -389,7 +421,8 @@ void ForceModel::AddNumericalDamping(double damping, double* v) const {
   }
 }
 
-void ForceModel::Tensions(const Eigen::VectorXd& x, Eigen::VectorXd* t) {
+void ForceModel::Tensions(const Eigen::VectorXd& x_in, Eigen::VectorXd* t) {
+  const Eigen::VectorXd& x = Kinematic(x_in);
   if (t->size() != element_count()) t->resize(element_count());
   ElementResult er;
   for (int e = 0; e < element_count(); ++e) {
@@ -401,7 +434,8 @@ void ForceModel::Tensions(const Eigen::VectorXd& x, Eigen::VectorXd* t) {
   }
 }
 
-double ForceModel::MaxTension(const Eigen::VectorXd& x) {
+double ForceModel::MaxTension(const Eigen::VectorXd& x_in) {
+  const Eigen::VectorXd& x = Kinematic(x_in);
   ElementResult er;
   double t = 0.0;
   for (int e = 0; e < element_count(); ++e) {

@@ -146,6 +146,26 @@ TEST(SubanalysisBuilder, ErrorsNameTheRecordAndWord) {
             "TFUN record\n");
 }
 
+TEST(SubanalysisBuilder, FixAndFreeOfASlaveAreErrors) {
+  // 7.1.2 and 7.1.3: "Do not FIX (FREE) any components of a slave node."
+  auto c = test_support::LoadDeck(
+      "BUOY;\nPROB;7,3,-2\nFLUI;0,1\nMATE;1,,.1,.5,W9,1.E4,1\nBODY;1,,500,4\nNODE\n"
+      "1,,0,-100,0,1,1,1\n2,,100,-80\n3,,200,-60\n4,,300,-2\n5,,0,0,0\n6,,298,-4,0,4,4,4\n"
+      "7,,302,-4,0,4,4,4\nELEM\n1,1,2,,1\n3,3,6,,1\nBLOC;1,4\n"
+      "DEAD\nFIX,1,62\nFREE,71\nEND\n",
+      true);
+  ASSERT_TRUE(c->built);
+  Subanalysis sub;
+  std::vector<std::string> messages;
+  deck::Diagnostics diags("t.sdn");
+  EXPECT_FALSE(Build(*c, 0, &sub, &messages, &diags));
+  EXPECT_EQ(diags.FormatAll(),
+            "t.sdn:19:7: error: DEAD subanalysis, FIX record 1, word 3 (CODE): node 6 is a slave "
+            "of node 4: its components follow its body, and cannot be fixed\n"
+            "t.sdn:20:6: error: DEAD subanalysis, FREE record 1, word 2 (CODE): node 7 is a slave "
+            "of node 4: its components follow its body, and cannot be freed\n");
+}
+
 TEST(SubanalysisBuilder, UnsupportedRecordsAreNamedOnce) {
   auto c = VCase("LIVE\nSURF,2,45\nWIND,3,0\n");
   ASSERT_TRUE(c->built);

@@ -31,6 +31,7 @@
 #include "seadyn/physics/drag.h"
 #include "seadyn/physics/material_law.h"
 #include "seadyn/physics/time_function.h"
+#include "seadyn/solve/rigid_bodies.h"
 #include "seadyn/solve/summary.h"
 
 namespace seadyn::physics {
@@ -101,6 +102,8 @@ struct TangentOptions {
 struct Reaction {
   model::NodeId node;
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  /// A rigid body's angle node: `force` is the moment about the body's reference point (F·L).
+  bool moment = false;
 };
 
 /// What a limit check changed.
@@ -161,6 +164,8 @@ class ForceModel {
   ~ForceModel();
 
   const model::Model& model() const { return *model_; }
+  /// The rigid bodies (empty without slaves).
+  const RigidBodies& rigid_bodies() const { return rigid_; }
   /// StaticContext::start_load_factor (clamped to [0, 1]; 0 for DYN, TSSS, MODE).
   double start_load_factor() const { return start_load_factor_; }
   /// The start State as given (its tensions are the dummy tensions of TangentOptions).
@@ -376,7 +381,8 @@ class ForceModel {
     std::vector<int> prescribed_index;  // 3NN: index into prescribed, or -1
     std::vector<LimitPoint> limits;
     DofMap dofs;
-    std::vector<bool> free;  // 3NN: dofs as flags
+    std::vector<bool> free;          // 3NN: dofs as flags
+    std::vector<bool> held_by_body;  // 3NN: RigidBodies::held_components
     std::vector<model::Constraint> saved_fixity;
     std::vector<bool> saved_imposed;
   };
@@ -450,7 +456,7 @@ class ForceModel {
              Summary* failure);
   bool CheckSubanalysis(const model::Subanalysis& sub, bool is_static, const model::State& start,
                         SetupErrors* errors);
-  void CheckNotSupported(SetupErrors* errors);
+  void CheckNotSupported(bool is_static, SetupErrors* errors);
   void SetupFixity(const model::Subanalysis& sub);
   void SetupMoves(const model::Subanalysis& sub, const model::State& start);
   void SetupLoads(const model::Subanalysis& sub);
@@ -478,6 +484,24 @@ class ForceModel {
   bool AddElementStiffness(const Eigen::VectorXd& x, const TangentOptions& options, double* v,
                            std::string* why);
   void AddNumericalDamping(double damping, double* v) const;
+
+  // Rigid bodies (force_model_rigid.cc).
+  /// `x` with every slave at its kinematic position (x itself without rigid bodies); keeps the
+  /// slaves' kinematics for the fold and the tangent.
+  const Eigen::VectorXd& Kinematic(const Eigen::VectorXd& x);
+  /// The slaves' forces in r folded onto their pairs, at the state of the last Kinematic.
+  void FoldSlaves(Eigen::VectorXd* r);
+  /// The element stiffness ke of element e (an end a slave) transformed by the kinematics into
+  /// the blocks of the ends' pairs and free nodes, added to the values `v`; the diagonal of
+  /// each node's block to `diagonal` (3NN, for DMU).
+  void ScatterRigidElement(int e, const Eigen::Matrix3d& ke, double* v,
+                           Eigen::VectorXd* diagonal) const;
+  /// The bodies' curvature on their (θ, θ) blocks, at the last fold (refreshed at `xs`, λ, when
+  /// it was not there).
+  bool AddRigidCurvature(double load_factor, const Eigen::VectorXd& xs, double* v,
+                         std::string* why);
+  /// The slot of entry (row, col), row ≥ col, in the tangent pattern's values, or −1.
+  int PatternSlot(int row, int col) const;
   /// Adds a symmetric 3×3 `block` of element e to the matrix values `v` (the tangent's
   /// pattern) at its free components: to both end nodes' diagonal blocks, and off_sign·block
   /// to the off-diagonal node block.
@@ -525,6 +549,10 @@ class ForceModel {
   Seabed seabed_;
   Damping damping_;
   Assembly assembly_;
+  RigidBodies rigid_;
+  Eigen::VectorXd rigid_x_;          // 3NN: Kinematic's result
+  Eigen::VectorXd rigid_folded_at_;  // 3NN: the state of the last fold (empty: none)
+  Eigen::VectorXd rigid_r_;          // 3NN: a residual for AddRigidCurvature's refresh
 };
 
 }  // namespace seadyn::solve
