@@ -129,6 +129,18 @@ Eigen::Matrix3d RigidBodies::Curvature(int body) const {
   return h;
 }
 
+std::string RigidBodies::FreeMotionNote(int component) const {
+  static const char* const kAxis[] = {"X", "Y", "Z"};
+  for (const Body& b : bodies_) {
+    if (component / 3 != b.angle) continue;
+    return "node " + std::to_string(b.angle + 1) + " holds the angles of the rigid body at node " +
+           std::to_string(b.position + 1) + ": its rotation about " + kAxis[component % 3] +
+           " is free (no line or load resists it): hold that angle (FIX) or attach a line that "
+           "resists it";
+  }
+  return {};
+}
+
 Eigen::Vector3d RigidBodies::Moment(int body, const Eigen::Vector3d& q) const {
   const Eigen::Matrix3d j = physics::RotationJacobian(theta_[static_cast<std::size_t>(body)]);
   return j.transpose().partialPivLu().solve(q);

@@ -321,6 +321,9 @@ class StaticRun {
       if (f.ok()) return true;
     }
     Message(DecompositionFailedMessage(f.component));
+    if (const std::string note = p_.rigid_bodies().FreeMotionNote(f.component); !note.empty()) {
+      Message(note);
+    }
     if (!ladder) {
       if (f.status == FactorStatus::kNegativePivot) {
         Message(NegativeDiagonalMessage(f.component, f.pivot));

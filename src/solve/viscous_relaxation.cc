@@ -465,6 +465,8 @@ std::optional<VrEvent> ViscousRelaxation::SolveDamped(double target) {
   const FactorResult factor = solver_.Factorize(k_);
   if (!factor.ok()) {
     summary_.messages.push_back(DecompositionFailedMessage(factor.component));
+    const std::string note = problem_.rigid_bodies().FreeMotionNote(factor.component);
+    if (!note.empty()) summary_.messages.push_back(note);
     return VrEvent::kSingular;
   }
   if (!solver_.Solve(b_, &dx_)) return VrEvent::kNotFinite;

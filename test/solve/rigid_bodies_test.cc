@@ -116,6 +116,25 @@ TEST(RigidBodiesTest, TimeDomainRefusesThem) {
             "constraint codes N > 3, SHIP) are supported in DEAD and LIVE only yet (node 4)\n");
 }
 
+TEST(RigidBodiesTest, AFreeRotationIsNamed) {
+  // A buoy held in place (node 4 fixed) whose slaves carry no line: its roll about X (the line
+  // 6-7) is held, and nothing resists its rotations about Y and Z.
+  auto c = LoadDeck(
+      "FREE ROTATION;\nPROB\n7,2,-3\nFLUI;0,1\nMATE;1,,0.1,0.2,1,W8,0,1e5,1\nBODY;1,,800,4\n"
+      "NODE\n1,,0,0,0,1,1,1\n2,,10,0,-1\n3,,20,0,0,1,1,1\n4,,0,30,-5,1,1,1\n5,,0,0,0\n"
+      "6,,-1,30,-6,4,4,4\n7,,1,30,-6,4,4,4\nELEM\n1,1,2,,1\n2,2,3,,1\nBLOC;1,4\nDEAD\nEND\n");
+  ASSERT_TRUE(c->built) << c->diags.FormatAll();
+  const StaticResult r = SolveStatic(c->model(), c->sao(0), StaticContext{}, c->built->state);
+  EXPECT_EQ(r.summary.status, SolveStatus::kFailed);
+  const std::string messages = Join(r.summary.messages);
+  EXPECT_NE(messages.find("EQUATION DECOMPOSITION FAILED ON ROW 14 (node 5, direction Y)\n"
+                          "node 5 holds the angles of the rigid body at node 4: its rotation "
+                          "about Y is free (no line or load resists it): hold that angle (FIX) "
+                          "or attach a line that resists it\n"),
+            std::string::npos)
+      << messages;
+}
+
 /// A submerged spherical buoy (net buoyancy 500, diameter 4; nodes 10, 11) on one tether of
 /// nine elements from an anchor 100 below, its attachment slave 12 at the buoy's bottom and a
 /// second slave 13 at its top (one line: the roll about the line 12-13, global Y, is held);

@@ -68,6 +68,9 @@ class RigidBodies {
   /// note 2), here the rotation-vector component along that line, which must be a global axis.
   /// Setup's messages (in the manual's style) for a buoy where it is not, one per buoy.
   const std::vector<int>& held_components() const { return held_; }
+  /// For a failed factorisation at `component`: when it is a body's angle component, what that
+  /// means (section 10's DECOMPOSITION FAILED explained); else empty.
+  std::string FreeMotionNote(int component) const;
   const std::vector<std::string>& errors() const { return errors_; }
 
  private:
