@@ -8,8 +8,10 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -191,6 +193,36 @@ TEST(RigidBodiesTest, TetheredBuoyInACurrentPullsThroughItsCentre) {
   EXPECT_NEAR(arm.norm(), 2.0, 1e-12);  // the offset is rigid
   EXPECT_NEAR(theta.x(), 0.0, 1e-12);   // a plane problem stays plane
   EXPECT_EQ(theta.y(), 0.0);            // held
+}
+
+TEST(RigidBodiesTest, TwoLineExampleIsMirrorSymmetricAtRest) {
+  // config/decks/mooring_buoy_two_lines.sdn: the DEAD equilibrium of a layout symmetric about
+  // X = 0 is symmetric (node i of line 1 mirrors node i + 10 of line 2), the buoy unturned;
+  // the current of its LIVE pitches it.
+  std::ifstream in(std::string(SEADYN_SOURCE_DIR) + "/config/decks/mooring_buoy_two_lines.sdn");
+  ASSERT_TRUE(in) << "the example deck is not found";
+  std::stringstream text;
+  text << in.rdbuf();
+  auto c = LoadDeck(text.str());
+  ASSERT_TRUE(c->built) << c->diags.FormatAll();
+  const StaticResult dead = SolveStatic(c->model(), c->sao(0), StaticContext{}, c->built->state);
+  ASSERT_EQ(dead.summary.status, SolveStatus::kConverged) << Join(dead.summary.messages);
+  const Eigen::VectorXd& x = dead.state.positions;
+  double mirror = 0.0;
+  for (int i = 1; i < 10; ++i) {  // nodes 2-10 against 12-20 (0-based 1-9, 11-19)
+    const Eigen::Vector3d a = x.segment<3>(3 * i), b = x.segment<3>(3 * (i + 10));
+    mirror = std::max({mirror, std::abs(a.x() + b.x()), std::abs(a.z() - b.z())});
+  }
+  const double t1 = dead.state.tensions[9], t2 = dead.state.tensions[19];
+  std::printf("two-line buoy at rest: mirror error %.2e m, top tensions %.6f / %.6f N\n", mirror,
+              t1, t2);
+  EXPECT_LT(mirror, 1e-9);
+  EXPECT_NEAR(t1 / t2, 1.0, 1e-9);
+  EXPECT_LT(x.segment<3>(3 * 21).norm(), 1e-9);  // the buoy's rotation
+  const StaticResult live = SolveStatic(c->model(), c->sao(1), StaticContext{}, dead.state);
+  ASSERT_EQ(live.summary.status, SolveStatus::kConverged) << Join(live.summary.messages);
+  EXPECT_GT(std::abs(live.state.positions[3 * 21 + 1]), 1e-3);  // pitched about Y
+  EXPECT_EQ(live.state.positions[3 * 21], 0.0);                 // its roll held
 }
 
 }  // namespace
