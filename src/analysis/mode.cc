@@ -16,6 +16,7 @@
 #include <optional>
 #include <utility>
 
+#include "seadyn/physics/rotation.h"
 #include "seadyn/solve/force_model.h"
 #include "seadyn/solve/sparse_solver.h"
 
@@ -167,12 +168,52 @@ SparseMatrix ReducedStiffness(const SparseMatrix& kt, const solve::DofMap& dofs)
   return k;
 }
 
+/// The rigid bodies' mass in the free components (triplets into `t`): each slave's lumped
+/// block M_s through its kinematics T_s = [I, G_s] (M_s on the position node, M_s·G_s coupling
+/// it to the angle node, G_sᵀ·M_s·G_s on the angle node), and each mooring buoy's BMOM about
+/// its centre as Jᵀ·I·J on the angle node (J the rotation vector's left Jacobian; a sphere's
+/// inertia is isotropic). The slaves' G_s are the force model's at the last tangent.
+void AddRigidBodyMass(const model::Model& model, const solve::RigidBodies& rigid,
+                      const Eigen::VectorXd& x, const solve::NodalMass& mass,
+                      const solve::DofMap& dofs, std::vector<Eigen::Triplet<double, int>>* t) {
+  const auto add_block = [&](int row_node, int col_node, const Eigen::Matrix3d& b) {
+    for (int r = 0; r < 3; ++r) {
+      const int er = dofs.equation(3 * row_node + r);
+      if (er < 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        const int ec = dofs.equation(3 * col_node + c);
+        if (ec >= 0 && b(r, c) != 0.0) t->emplace_back(er, ec, b(r, c));
+      }
+    }
+  };
+  for (const solve::RigidBodies::Slave& sl : rigid.slaves()) {
+    const solve::RigidBodies::Body& b = rigid.bodies()[static_cast<std::size_t>(sl.body)];
+    const Eigen::Matrix3d& ms = mass.blocks[static_cast<std::size_t>(sl.node)];
+    const Eigen::Matrix3d& g = sl.jacobian;
+    add_block(b.position, b.position, ms);
+    add_block(b.position, b.angle, ms * g);
+    add_block(b.angle, b.position, g.transpose() * ms);
+    add_block(b.angle, b.angle, g.transpose() * ms * g);
+  }
+  for (const model::RigidBody& rb : model.rigid_bodies) {
+    if (rb.body_location_index < 0) continue;
+    const model::BodyLocation& bl =
+        model.body_locations[static_cast<std::size_t>(rb.body_location_index)];
+    const double inertia = model.bodies[static_cast<std::size_t>(bl.body_index)].moment_of_inertia;
+    if (inertia == 0.0) continue;
+    const Eigen::Matrix3d j = physics::RotationJacobian(x.segment<3>(3 * rb.angle_node.index()));
+    add_block(rb.angle_node.index(), rb.angle_node.index(), inertia * j.transpose() * j);
+  }
+}
+
 /// The mass matrix of `kind` on the free components.
 SparseMatrix ReducedMass(const model::Model& model, const solve::NodalMass& mass,
-                         const solve::DofMap& dofs, solve::MassMatrixKind kind) {
+                         const solve::DofMap& dofs, solve::MassMatrixKind kind,
+                         const solve::RigidBodies& rigid, const Eigen::VectorXd& x) {
   const int n = dofs.free_count();
-  const bool diagonal_mass = kind == solve::MassMatrixKind::kLumpedDiagonal;
+  const bool diagonal_mass = kind == solve::MassMatrixKind::kLumpedDiagonal && rigid.empty();
   std::vector<Eigen::Triplet<double, int>> t;
+  AddRigidBodyMass(model, rigid, x, mass, dofs, &t);
   if (kind == solve::MassMatrixKind::kConsistent) {
     for (int col = 0; col < mass.consistent.outerSize(); ++col) {
       const int ec = dofs.equation(col);
@@ -366,12 +407,16 @@ ModeResult SolveModes(const model::Model& model, const model::Subanalysis& sub,
   const int n = dofs.free_count();
   result.free_count = n;
   if (n == 0) return fail("NO FREE COMPONENTS: EVERY COMPONENT IS CONSTRAINED");
-  for (int c : dofs.free_components()) {
-    if (!(mass.diagonal[c] > 0.0)) return fail(ComponentName(c) + " IS FREE BUT HAS NO MASS");
-  }
   const SparseMatrix k = ReducedStiffness(kt, dofs);
-  const SparseMatrix m = ReducedMass(model, mass, dofs, context.mass.kind);
-  const bool diagonal_mass = context.mass.kind == solve::MassMatrixKind::kLumpedDiagonal;
+  const SparseMatrix m =
+      ReducedMass(model, mass, dofs, context.mass.kind, problem->rigid_bodies(), x);
+  for (int c : dofs.free_components()) {
+    if (!(m.coeff(dofs.equation(c), dofs.equation(c)) > 0.0)) {
+      return fail(ComponentName(c) + " IS FREE BUT HAS NO MASS");
+    }
+  }
+  const bool diagonal_mass = context.mass.kind == solve::MassMatrixKind::kLumpedDiagonal &&
+                             problem->rigid_bodies().empty();
 
   // How many modes, which solver.
   const int print_request = sub.mode.print_count;

@@ -29,7 +29,7 @@ bool ForceModel::Setup(const model::Subanalysis& sub, const StaticContext& conte
   const bool is_static = sub.type == model::SaoType::kDead || sub.type == model::SaoType::kLive;
   time_domain_ = sub.time_domain();
   if (!CheckSubanalysis(sub, is_static, start, &errors)) return false;
-  CheckNotSupported(is_static, &errors);
+  CheckNotSupported(is_static || sub.type == model::SaoType::kMode, &errors);
   rigid_.Setup(*model_);
   for (const std::string& e : rigid_.errors()) errors.Add(label_ + ": " + e);
   if (errors.any()) return false;
@@ -130,9 +130,9 @@ bool ForceModel::CheckSubanalysis(const model::Subanalysis& sub, bool is_static,
   return true;
 }
 
-void ForceModel::CheckNotSupported(bool is_static, SetupErrors* errors) {
+void ForceModel::CheckNotSupported(bool bodies_supported, SetupErrors* errors) {
   const model::Model& m = *model_;
-  if (!is_static && (m.slave_count > 0 || !m.rigid_bodies.empty())) {
+  if (!bodies_supported && (m.slave_count > 0 || !m.rigid_bodies.empty())) {
     int first = -1;
     for (const model::Node& node : m.nodes) {
       if (node.role != model::NodeRole::kPoint) {
@@ -142,7 +142,7 @@ void ForceModel::CheckNotSupported(bool is_static, SetupErrors* errors) {
     }
     errors->Add(label_ +
                 ": slave nodes and rigid bodies (ships and mooring buoys, NODE "
-                "constraint codes N > 3, SHIP) are supported in DEAD and LIVE only yet" +
+                "constraint codes N > 3, SHIP) are supported in DEAD, LIVE and MODE only yet" +
                 (first > 0 ? " (node " + Num(first) + ")" : std::string()));
   }
 }

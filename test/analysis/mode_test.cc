@@ -214,6 +214,38 @@ std::string StringDeck(int n, double span, double g3 = kMass * kG) {
   return t + "MODE\nEND\n";
 }
 
+TEST(ModeTest, RigidBodyRotationOnATautLine) {
+  // A buoy held at its centre (node 4 fixed, its X and Y angles fixed) turning about Z, BMOM I,
+  // a slave at offset a along X pulled radially by a taut line (tension T, length L, mass per
+  // length μ, half its mass lumped at the slave) to an anchor; no gravity. Turning by φ moves
+  // the slave a·φ across the line (the line's T/L) and draws it in by a(1 − cos φ) against T:
+  // ω² = T·a·(1 + a/L) / (I + μ·l0/2·a²), exactly for this discrete model.
+  const double a = 2.0, length = 10.0, inertia = 3.0;
+  const double l0 = length / (1.0 + kT / kStringEA);
+  std::string t = "TURNING BUOY;\nPROB\n7,2,0,,,," + Num(kG) + "\n";
+  t += "MATE\n1,,0.1," + Num(kMass * kG) + ",,,,0," + Num(kStringEA) + ",1\n";
+  t += "BODY;1,,-10,1,,,,," + Num(inertia) + "\n";
+  t += "NODE\n1,," + Num(a + length) + ",0,0,1,1,1\n2,,100,0,0,1,1,1\n3,,101,0,0,1,1,1\n";
+  t +=
+      "4,,0,0,0,1,1,1\n5,,0,0,0,1,1,0\n6,," + Num(a) + ",0,0,4,4,4\n7,," + Num(-a) + ",0,0,4,4,4\n";
+  t += "ELEM\n1,6,1,,1,W8,2,," + Num(l0) + "\n2,2,3,,1,W10,1\nBLOC;1,4\nMODE\nEND\n";
+  auto c = Load(t);
+  ASSERT_TRUE(c->built);
+  for (ModeSolver solver : {ModeSolver::kDense, ModeSolver::kSparse}) {
+    ModeContext ctx;
+    ctx.solver = solver;
+    const ModeResult r = SolveModes(c->model(), c->sao(0), ctx, c->state());
+    ASSERT_FALSE(r.summary.failed()) << Join(r.summary.messages);
+    ASSERT_EQ(r.free_count, 1);
+    ASSERT_EQ(r.modes.size(), 1u);
+    const double expected =
+        std::sqrt(kT * a * (1.0 + a / length) / (inertia + 0.5 * kMass * l0 * a * a));
+    std::printf("rigid body on a taut line: omega %.12f, expected %.12f\n", r.modes[0].omega,
+                expected);
+    EXPECT_NEAR(r.modes[0].omega / expected, 1.0, 1e-9);
+  }
+}
+
 TEST(ModeTest, TautStringTransverseAndAxialFrequencies) {
   const int n = 12;
   const double span = 60.0;

@@ -115,7 +115,7 @@ TEST(RigidBodiesTest, TimeDomainRefusesThem) {
   EXPECT_FALSE(p);
   EXPECT_EQ(Join(failure.messages),
             "DYN subanalysis: slave nodes and rigid bodies (ships and mooring buoys, NODE "
-            "constraint codes N > 3, SHIP) are supported in DEAD and LIVE only yet (node 4)\n");
+            "constraint codes N > 3, SHIP) are supported in DEAD, LIVE and MODE only yet (node 4)\n");
 }
 
 TEST(RigidBodiesTest, AFreeRotationIsNamed) {

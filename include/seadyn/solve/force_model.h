@@ -456,7 +456,7 @@ class ForceModel {
              Summary* failure);
   bool CheckSubanalysis(const model::Subanalysis& sub, bool is_static, const model::State& start,
                         SetupErrors* errors);
-  void CheckNotSupported(bool is_static, SetupErrors* errors);
+  void CheckNotSupported(bool bodies_supported, SetupErrors* errors);
   void SetupFixity(const model::Subanalysis& sub);
   void SetupMoves(const model::Subanalysis& sub, const model::State& start);
   void SetupLoads(const model::Subanalysis& sub);
