@@ -102,6 +102,7 @@ std::vector<PProblem> ReadProblems(const Json& root) {
           PFrame pf;
           pf.time = Num(f.at("time"));
           for (const Json& n : f.at("nodes")) {
+            if (n.value("angles", false)) continue;  // a rigid body's angles: not a point
             PNode pn;
             pn.id = n.at("id").get<int>();
             for (std::size_t k = 0; k < 3; ++k) pn.x[k] = Num(n.at("x").at(k));

@@ -64,6 +64,9 @@ std::string FrameText(const model::Model& m, const AnalysisResult& a, std::size_
                      have ? s.positions[3 * i + c] - a.start.positions[3 * i + c] : 0.0),
                  13);
     }
+    if (m.nodes[static_cast<std::size_t>(i)].role == model::NodeRole::kBodyAngle) {
+      out += "  angles (radians)";
+    }
     out += "\n";
   }
   if (m.element_count() > 0) {

@@ -92,6 +92,10 @@ Json FrameJson(const model::Model& m, const Frame& f) {
     n["x"] = Vec3(s.position(id));
     n["v"] = Vec3(3 * i + 2 < s.velocities.size() ? s.velocities.segment<3>(3 * i).eval()
                                                   : Eigen::Vector3d::Zero().eval());
+    // A rigid body's angle node: x is its rotation vector (radians), v its rate.
+    if (m.nodes[static_cast<std::size_t>(i)].role == model::NodeRole::kBodyAngle) {
+      n["angles"] = true;
+    }
     nodes.push_back(std::move(n));
   }
   frame["nodes"] = std::move(nodes);

@@ -180,6 +180,28 @@ TEST_F(CliTest, NotSupportedYetExitsOne) {
   EXPECT_EQ(j["problems"][0]["analyses"][1]["status"], "failed");
 }
 
+TEST_F(CliTest, RigidBodyAnglesAndMomentsAreMarked) {
+  // test/decks/good/mooring_buoy.sdn: node 5 holds the buoy's angles, its X angle is held.
+  const Outcome o = Seadyn("run " + (kSourceDir / "test/decks/good/mooring_buoy.sdn").string() +
+                           " --out out --quiet");
+  EXPECT_EQ(o.status, 0) << o.err;
+  const Json j = Results("out");
+  const Json& f = j["problems"][0]["analyses"][0]["frames"].back();
+  for (const Json& n : f["nodes"]) {
+    EXPECT_EQ(n.value("angles", false), n["id"] == 5) << n["id"];
+  }
+  bool moment = false;
+  for (const Json& r : f["reactions"]) {
+    EXPECT_EQ(r.value("moment", false), r["id"] == 5) << r["id"];
+    moment = moment || r["id"] == 5;
+    EXPECT_NE(r["id"], 6);  // a slave has no reaction of its own
+  }
+  EXPECT_TRUE(moment);
+  const std::string report = Slurp(dir_ / "out" / "report.txt");
+  EXPECT_NE(report.find("  angles (radians)\n"), std::string::npos);
+  EXPECT_NE(report.find("  moment (F*L) about the body's reference point\n"), std::string::npos);
+}
+
 TEST_F(CliTest, PlotWritesTheFiguresOfARun) {
   Write("good.sdn", kGood);
   ASSERT_EQ(Seadyn("run good.sdn --out out --quiet").status, 0);

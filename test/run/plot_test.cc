@@ -156,6 +156,28 @@ TEST(PlotTest, ConfigurationIsDrawnAtOneScaleWithUpAtTheTop) {
   EXPECT_EQ(Count(svg, "class=\"node\""), 6);
 }
 
+TEST(PlotTest, ARigidBodysAnglesAreNoPoint) {
+  // Node 9 marked "angles" (a rigid body's rotation vector): not drawn, not in the box.
+  std::string results = Results();
+  const std::string node7 = "{\"id\": 7, \"x\": [";
+  for (std::size_t p = results.find(node7); p != std::string::npos;
+       p = results.find(node7, p + 1)) {
+    const std::string angles =
+        "{\"id\": 9, \"x\": [0.1, -0.2, 3000], \"v\": [0, 0, 0], \"angles\": true}, ";
+    results.insert(p, angles);
+    p += angles.size();
+  }
+  std::string why;
+  PlotOptions o;
+  o.kinds = {PlotKind::kConfig};
+  const auto figs = PlotResults(results, o, &why);
+  ASSERT_TRUE(figs) << why;
+  const std::string& svg = figs->front().svg;
+  EXPECT_EQ(Count(svg, "class=\"node\""), 6);
+  EXPECT_EQ(svg.find("data-node=\"9\""), std::string::npos);
+  EXPECT_NE(svg.find("elevation (X-Y)"), std::string::npos);  // Z's extent still 10
+}
+
 TEST(PlotTest, GravityAlongPlusYPutsLargerYLower) {
   std::string why;
   PlotOptions o;
