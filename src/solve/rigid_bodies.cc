@@ -46,7 +46,6 @@ void RigidBodies::Setup(const model::Model& m) {
     Body b;
     b.position = rb.position_node.index();
     b.angle = rb.angle_node.index();
-    b.kind = rb.kind;
     const Eigen::Vector3d xk = m.nodes[static_cast<std::size_t>(b.position)].position;
     const Eigen::Matrix3d r0 =
         physics::RotationMatrix(m.nodes[static_cast<std::size_t>(b.angle)].position);
@@ -102,7 +101,6 @@ void RigidBodies::Place(Eigen::VectorXd* x) {
     for (int s : b.slaves) {
       Slave& sl = slaves_[static_cast<std::size_t>(s)];
       const physics::RotatedOffset g = physics::RotateOffset(theta_[i], sl.offset);
-      sl.rotated = g.value;
       sl.jacobian = g.jacobian;
       x->segment<3>(3 * sl.node) = xk + g.value;
     }

@@ -14,6 +14,7 @@
 
 #include "../deck_case.h"
 #include "../sao_shims.h"
+#include "tangent_difference.h"
 
 namespace seadyn::solve {
 namespace {
@@ -48,31 +49,12 @@ TEST(ForceModelTest, TangentIsTheDerivativeOfTheResidual) {
       CreateForceModel(c->model(), c->sao(0), ctx, c->built->state, &failure);
   ASSERT_TRUE(p) << Join(failure.messages);
   const double lambda = 0.6;
-  Eigen::VectorXd x = p->start_positions();
-  SparseMatrix k = p->MakeTangentMatrix();
-  std::string why;
-  ASSERT_TRUE(p->Tangent(lambda, x, TangentOptions{}, &k, &why)) << why;
-  const Eigen::MatrixXd kd = Eigen::MatrixXd(SparseMatrix(k.selfadjointView<Eigen::Lower>()));
-  const DofMap& dofs = p->dofs();
-  EXPECT_EQ(dofs.free_count(), 9);  // nodes 2, 3, 6
-  Eigen::VectorXd rp, rm;
-  double max_err = 0.0;
-  double max_k = 0.0;
-  for (int j : dofs.free_components()) {
-    const double h = 1e-6;
-    Eigen::VectorXd xp = x, xm = x;
-    xp[j] += h;
-    xm[j] -= h;
-    ASSERT_TRUE(p->Residual(lambda, xp, &rp, &why)) << why;
-    ASSERT_TRUE(p->Residual(lambda, xm, &rm, &why)) << why;
-    for (int i : dofs.free_components()) {
-      const double fd = -(rp[i] - rm[i]) / (2 * h);
-      max_err = std::max(max_err, std::abs(fd - kd(i, j)));
-      max_k = std::max(max_k, std::abs(kd(i, j)));
-    }
-  }
-  EXPECT_GT(max_k, 100.0);
-  EXPECT_LT(max_err, 1e-6 * max_k) << "max |K - FD| = " << max_err;
+  const test_support::TangentDifference d =
+      test_support::CompareTangent(&*p, lambda, p->start_positions());
+  const Eigen::MatrixXd& kd = d.k;
+  EXPECT_EQ(p->dofs().free_count(), 9);  // nodes 2, 3, 6
+  EXPECT_GT(d.max_entry, 100.0);
+  EXPECT_LT(d.max_error, 1e-6 * d.max_entry) << "max |K - FD| = " << d.max_error;
   // Constrained rows and columns are the identity.
   EXPECT_EQ(kd(0, 0), 1.0);
   EXPECT_EQ(kd(3, 0), 0.0);

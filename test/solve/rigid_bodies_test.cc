@@ -20,6 +20,7 @@
 #include "seadyn/physics/rotation.h"
 #include "seadyn/solve/force_model.h"
 #include "seadyn/solve/static_solver.h"
+#include "tangent_difference.h"
 
 namespace seadyn::solve {
 namespace {
@@ -77,27 +78,9 @@ TEST(RigidBodiesTest, TangentIsTheDerivativeOfTheFoldedResidual) {
   Eigen::VectorXd x = p->start_positions();
   x.segment<3>(9) += Eigen::Vector3d(1.0, -0.5, 0.7);
   x.segment<3>(12) = Eigen::Vector3d(0.3, -0.2, 0.5);
-  SparseMatrix k = p->MakeTangentMatrix();
-  std::string why;
-  ASSERT_TRUE(p->Tangent(lambda, x, TangentOptions{}, &k, &why)) << why;
-  const Eigen::MatrixXd kd = Eigen::MatrixXd(SparseMatrix(k.selfadjointView<Eigen::Lower>()));
-  const DofMap& dofs = p->dofs();
-  ASSERT_EQ(dofs.free_count(), 6);  // the pair; the slaves are eliminated
-  Eigen::VectorXd rp, rm;
-  double max_err = 0.0, max_k = 0.0;
-  for (int j : dofs.free_components()) {
-    const double h = 1e-6;
-    Eigen::VectorXd xp = x, xm = x;
-    xp[j] += h;
-    xm[j] -= h;
-    ASSERT_TRUE(p->Residual(lambda, xp, &rp, &why)) << why;
-    ASSERT_TRUE(p->Residual(lambda, xm, &rm, &why)) << why;
-    for (int i : dofs.free_components()) {
-      const double fd = -(rp[i] - rm[i]) / (2 * h);
-      max_err = std::max(max_err, std::abs(fd - kd(i, j)));
-      max_k = std::max(max_k, std::abs(kd(i, j)));
-    }
-  }
+  ASSERT_EQ(p->dofs().free_count(), 6);  // the pair; the slaves are eliminated
+  const test_support::TangentDifference d = test_support::CompareTangent(&*p, lambda, x);
+  const double max_err = d.max_error, max_k = d.max_entry;
   std::printf("rigid-body tangent against central differences: %.2e of %.3g\n", max_err, max_k);
   EXPECT_GT(max_k, 100.0);
   EXPECT_LT(max_err, 1e-6 * max_k);
@@ -113,9 +96,10 @@ TEST(RigidBodiesTest, TimeDomainRefusesThem) {
   const std::optional<ForceModel> p =
       CreateForceModel(c->model(), c->sao(1), ctx, c->built->state, &failure);
   EXPECT_FALSE(p);
-  EXPECT_EQ(Join(failure.messages),
-            "DYN subanalysis: slave nodes and rigid bodies (ships and mooring buoys, NODE "
-            "constraint codes N > 3, SHIP) are supported in DEAD, LIVE and MODE only yet (node 4)\n");
+  EXPECT_EQ(
+      Join(failure.messages),
+      "DYN subanalysis: slave nodes and rigid bodies (ships and mooring buoys, NODE "
+      "constraint codes N > 3, SHIP) are supported in DEAD, LIVE and MODE only yet (node 4)\n");
 }
 
 TEST(RigidBodiesTest, AFreeRotationIsNamed) {

@@ -26,8 +26,7 @@ class RigidBodies {
     int node = 0;                                      ///< 0-based
     int body = 0;                                      ///< into bodies()
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< d_s, body-fixed (L)
-    // At the last Place: R(θ)·d_s and its Jacobian G_s; at the last Fold: the force f_s.
-    Eigen::Vector3d rotated = Eigen::Vector3d::Zero();
+    // At the last Place: the Jacobian G_s of R(θ)·d_s; at the last Fold: the force f_s.
     Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();
     Eigen::Vector3d force = Eigen::Vector3d::Zero();
   };
@@ -35,7 +34,6 @@ class RigidBodies {
     int position = 0;         ///< node k (0-based)
     int angle = 0;            ///< node k + 1
     std::vector<int> slaves;  ///< into slaves(), in numerical order
-    model::RigidBodyKind kind = model::RigidBodyKind::kMooringBuoy;
   };
 
   /// The bodies and slave offsets of `m` (its input positions and angles).
