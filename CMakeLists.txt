@@ -88,6 +88,7 @@ set(SEADYN_CORE_SOURCES
   src/physics/time_function.cc
   src/physics/user_models.cc
   src/physics/rotation.cc
+  src/physics/ship_loads_builtin.cc
   src/deck/user_records.cc
   src/model/model.cc
   src/model/environment.cc
@@ -106,6 +107,7 @@ set(SEADYN_CORE_SOURCES
   src/solve/force_model_setup.cc
   src/solve/force_model_rigid.cc
   src/solve/rigid_bodies.cc
+  src/solve/surface_loads.cc
   src/solve/sparse_solver.cc
   src/solve/static_solver.cc
   src/solve/viscous_relaxation.cc

@@ -88,6 +88,7 @@ std::vector<Frame> TakeFrames(std::vector<solve::Frame>* frames) {
     frame.state = std::move(f.state);
     frame.state.time = f.load_factor;
     frame.reactions = std::move(f.reactions);
+    frame.heading = f.heading;
     out.push_back(std::move(frame));
   }
   return out;

@@ -47,6 +47,7 @@ class StaticAnalysis : public Analysis {
     }
     AnalysisOutput out;
     out.summary = SummaryOf(in.sao, std::move(r.summary), true);
+    out.summary.heading_iterations = std::move(r.heading_iterations);
     out.frames = TakeFrames(&r.frames);
     out.state = std::move(r.state);
     return out;

@@ -4,6 +4,7 @@
 #include <limits>
 #include <utility>
 
+#include "seadyn/common/format.h"
 #include "seadyn/deck/keywords.h"
 #include "seadyn/deck/record_reader.h"
 
@@ -47,7 +48,7 @@ constexpr int kLimiWords = 9;  // 5 of the manual, 6 to 9 our elastic seabed
 constexpr int kLineWords = 10;
 constexpr int kLlocWords = 4;
 constexpr int kNodeWords = 9;
-constexpr int kShipWords = 23;
+constexpr int kShipWords = 25;  // 23 of 6.15 and our words 24-25 (doc/extensions.md)
 constexpr int kStruWords = 1 + kMaxStrumElements;
 constexpr int kTensWords = 5;
 constexpr int kTfunWords = 22;
@@ -561,6 +562,23 @@ ShipRecord ParseShip(RawRecord&& rec, int ordinal, Diagnostics* diags) {
   out.water_depth = NonNegative(r, 23, "WDEPTH");
   out.water_depth_given = out.water_depth > 0.0;
   if (!out.water_depth_given) out.water_depth = 10.0 * out.draft;  // note 6 default
+  // Extensions (doc/extensions.md): what the manual's lost tables would have given.
+  const Word* l90 = out.raw.Find(24);
+  if (l90 != nullptr && !l90->empty()) {
+    out.beam_flow_centre = r.Real(24, "L90", 0.0);
+    out.beam_flow_centre_given = true;
+  }
+  const Word* fh = out.raw.Find(25);
+  if (fh != nullptr && !fh->empty()) {
+    out.depth_factor = r.Real(25, "FH", 1.0);
+    if (!(out.depth_factor > 0.0)) {
+      r.Error(25, "FH",
+              "expected a positive depth correction factor, found " +
+                  common::FormatG(out.depth_factor));
+      out.depth_factor = 1.0;
+    }
+    out.depth_factor_given = true;
+  }
   return out;
 }
 

@@ -34,6 +34,8 @@ Ship ShipOf(const deck::ShipRecord& r, int record_index) {
   s.length_factor = r.length_factor;
   s.velocity_factor = r.velocity_factor;
   s.restoring = r.restoring;
+  if (r.beam_flow_centre_given) s.beam_flow_centre = r.beam_flow_centre;
+  if (r.depth_factor_given) s.depth_factor = r.depth_factor;
   s.record_index = record_index;
   bool dimensions_given = false;
   for (int w = 7; w <= 14; ++w) {
@@ -170,6 +172,20 @@ void Builder::CheckShipDimensions(const deck::ShipRecord& r) {
     if (!(n.value > 0.0)) {
       Err(r, "SHIP", n.word, n.name, std::string(use) + " the ship's " + n.what);
     }
+  }
+  if (r.load_source != 0) return;
+  // Appendix G's numbers the manual does not reproduce (doc/readings.md): inputs instead.
+  if (!(r.resistance_coefficient > 0.0)) {
+    Err(r, "SHIP", 4, "CR",
+        "analytical load functions (LSHP = 0) need CR = C_r + dC_f (note 5): the residuary "
+        "coefficient comes from Altman's Figure 38 (appendix G), which the manual does not "
+        "reproduce");
+  }
+  if (!r.beam_flow_centre_given) {
+    Err(r, "SHIP", 24, "L90",
+        "analytical load functions (LSHP = 0) need L90, the beam-flow centre of pressure "
+        "forward of midships over the length (G-12; 0.056 for the DD-692, -0.138 for the "
+        "EC-2): the manual interpolates it by block coefficients it does not give");
   }
 }
 

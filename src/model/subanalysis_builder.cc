@@ -20,26 +20,17 @@ const char* const kLater = " not supported yet";
 
 std::string Line(const deck::RawRecord& raw) { return "line " + std::to_string(raw.pos.line); }
 
-/// The ships, SURF, WIND and heading sweeps DEAD, LIVE, TSSS and DYN cannot run yet.
-void UnsupportedLoads(const Model& model, const deck::Sao& sao,
-                      const deck::ProblemDefinition* definition, std::vector<std::string>* why) {
-  if (definition != nullptr) {
-    for (const deck::ShipRecord& s : definition->ship) {
-      why->push_back("SHIP record " + std::to_string(s.ordinal) + " (" + Line(s.raw) +
-                     "): ships are" + kLater);
-    }
-  } else if (!model.ships.empty()) {
-    why->push_back("SHIP records: ships are" + std::string(kLater));
-  }
+/// SURF and WIND in DYN and TSSS (LIVE runs them; DEAD refuses them at the deck): not yet.
+void UnsupportedLoads(const deck::Sao& sao, std::vector<std::string>* why) {
+  if (sao.type != SaoType::kTsss && sao.type != SaoType::kDyn) return;
+  const std::string in = std::string(" in ") + (sao.type == SaoType::kDyn ? "DYN" : "TSSS");
   if (sao.surf) {
-    why->push_back("SURF record (" + Line(sao.surf->raw) + "): surface currents are" + kLater);
+    why->push_back("SURF record (" + Line(sao.surf->raw) + "): surface currents" + in + " are" +
+                   kLater + " (LIVE runs them)");
   }
   if (sao.wind) {
-    why->push_back("WIND record (" + Line(sao.wind->raw) + "): surface winds are" + kLater);
-  }
-  if (sao.step && (sao.step->heading_increment != 0.0 || sao.step->heading_total != 0.0)) {
-    why->push_back("STEP record (" + Line(sao.step->raw) +
-                   "), words 4-5 (HEDINC, HEDEND): heading sweeps are" + kLater);
+    why->push_back("WIND record (" + Line(sao.wind->raw) + "): surface winds" + in + " are" +
+                   kLater + " (LIVE runs them)");
   }
 }
 
@@ -81,6 +72,62 @@ bool HasForceModel(SaoType type) {
 
 SourcePoint PointOf(const deck::RawRecord& raw) { return {raw.pos.line, raw.pos.column}; }
 
+void CheckSurfaceFlows(const Model& model_, const deck::Sao& sao_, const std::string& sao_label,
+                       deck::SetupErrors* errors) {
+  // 7.1.16, 7.1.18 and design readings: headings turn about the up axis; the water is FLUI's
+  // first fluid, the air its second.
+  const auto check = [&](const deck::SurfaceLoadRecord& r, bool wind) {
+    const std::string label = sao_label + (wind ? ", WIND record" : ", SURF record");
+    const char* name = wind ? "WIND" : "CURNT";
+    if (r.speed < 0.0) {
+      errors->Word(r.raw, label, 2, name,
+                   "expected a speed of 0 or more, found " + common::FormatG(r.speed) +
+                       " (the heading, word 3, gives its direction)");
+    }
+    if (r.speed == 0.0) return;
+    if (model_.flags.gravity.axis < 0) {
+      errors->Word(r.raw, label, 3, wind ? "WAD" : "CAD",
+                   "headings turn about the up axis, and this problem has no gravity (IDIR on "
+                   "the PROB record)");
+    } else if (wind && (model_.fluids.size() < 2 || !(model_.fluids[1].specific_weight > 0.0))) {
+      errors->Word(r.raw, label, 2, name,
+                   "wind loads need the air: a second fluid with its specific weight (FLUI "
+                   "record 2, above the water's surface, section 6.8)");
+    } else if (!wind && (model_.fluids.empty() || !(model_.fluids[0].specific_weight > 0.0))) {
+      errors->Word(r.raw, label, 2, name,
+                   "a surface current needs the water: FLUI record 1 with its specific weight");
+    } else if (!wind && !model_.ships.empty() && !(model_.fluids[0].viscosity > 0.0)) {
+      errors->Word(r.raw, label, 2, name,
+                   "the ships' current loads need the water's kinematic viscosity (FLUI record "
+                   "1, word 3) for appendix G-10's Reynolds number");
+    }
+  };
+  if (sao_.type != SaoType::kLive) return;  // DYN, TSSS: not supported yet (UnsupportedRecords)
+  if (sao_.surf) check(*sao_.surf, false);
+  if (sao_.wind) check(*sao_.wind, true);
+}
+
+void CheckHeadingSweep(const deck::Sao& sao_, const std::string& sao_label,
+                       deck::SetupErrors* errors) {
+  if (sao_.type != SaoType::kLive || !sao_.step || sao_.step->heading_increment == 0.0) return;
+  const deck::StepRecord& st = *sao_.step;
+  const std::string label = sao_label + ", STEP record";
+  if (st.heading_total / st.heading_increment < 0.0) {
+    errors->Word(sao_.step->raw, label, 5, "HEDEND",
+                 "the total heading change " + common::FormatG(st.heading_total) +
+                     " turns against the increment HEDINC = " +
+                     common::FormatG(st.heading_increment) + "; give them the same sign");
+  } else if (!sao_.surf && !sao_.wind) {
+    errors->Word(sao_.step->raw, label, 4, "HEDINC",
+                 "a heading sweep turns the SURF current and the WIND (section 7.1.15 note 1), "
+                 "and this LIVE has neither");
+  } else if (sao_.method != SolutionMethod::kMnr) {
+    errors->Word(sao_.step->raw, label, 4, "HEDINC",
+                 "a heading sweep runs with MNR (SOLU SOPTN); this LIVE uses " +
+                     std::string(common::Keyword(sao_.method)));
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> UnsupportedRecords(const Model& model, const deck::Sao& sao,
@@ -89,9 +136,15 @@ std::vector<std::string> UnsupportedRecords(const Model& model, const deck::Sao&
   if (sao.type == SaoType::kMode || sao.type == SaoType::kChek || sao.type == SaoType::kFreq) {
     return why;
   }
-  UnsupportedLoads(model, sao, definition, &why);
+  UnsupportedLoads(sao, &why);
   UnsupportedStrumming(model, sao, definition, &why);
   return why;
+}
+
+void CheckSurfaceRecords(const Model& model, const deck::Sao& sao, const std::string& label,
+                         deck::SetupErrors* errors) {
+  CheckSurfaceFlows(model, sao, label, errors);
+  CheckHeadingSweep(sao, label, errors);
 }
 
 Subanalysis SubanalysisOptions(const deck::Sao& sao, const std::string& label) {
@@ -199,7 +252,18 @@ void SubanalysisReader::ReadOptions() {
     sub_.save = SaveRequest{s.mode, s.every, s.interval, s.suppress_extra_output};
   }
   ReadSolution();
-  if (sao_.step) sub_.steps = LoadStepping{sao_.step->steps, sao_.step->startup_substeps};
+  if (sao_.step) {
+    sub_.steps = LoadStepping{sao_.step->steps, sao_.step->startup_substeps,
+                              sub_.type == SaoType::kLive ? sao_.step->heading_increment : 0.0,
+                              sub_.type == SaoType::kLive ? sao_.step->heading_total : 0.0};
+  }
+  const auto surface = [](const deck::SurfaceLoadRecord& r) {
+    return SurfaceFlow{r.speed, r.heading, static_cast<Ramp>(r.magnitude_variation),
+                       r.heading_variation == 1};
+  };
+  if (sao_.surf) sub_.surface_current = surface(*sao_.surf);
+  if (sao_.wind) sub_.wind = surface(*sao_.wind);
+  CheckSurfaceRecords(model_, sao_, sub_.label, &errors_);
   ReadTime();
   if (sao_.msol) {
     sub_.mode = ModeRequest{sao_.msol->order, sao_.msol->print_count, sao_.msol->write_file};

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "seadyn/deck/record_reader.h"
+#include "seadyn/model/subanalysis_builder.h"
 #include "seadyn/run/restart_file.h"
 
 namespace seadyn::run {
@@ -66,6 +67,14 @@ CheckedDeck CheckDeck(std::string_view text, deck::Diagnostics* diags) {
     // Only problems that read cleanly are built: a deck error makes the model meaningless.
     if (!read_ok) continue;
     out.builds[i] = model::BuildModel(p.definition, diags);
+    // The SAO records that need only the model are checked before anything runs.
+    if (out.builds[i]) {
+      deck::SetupErrors errors(diags, nullptr);
+      for (const deck::Sao& sao : p.saos) {
+        model::CheckSurfaceRecords(out.builds[i]->model, sao,
+                                   std::string(deck::Keyword(sao.type)) + " subanalysis", &errors);
+      }
+    }
   }
   return out;
 }

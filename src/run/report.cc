@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "seadyn/common/format.h"
 #include "seadyn/run/echo.h"
@@ -50,6 +51,10 @@ std::string FrameText(const model::Model& m, const AnalysisResult& a, std::size_
   std::string out =
       "\n OUTPUT RECORD " + std::to_string(k + 1) + " OF " + std::to_string(a.frames.size()) +
       ": " + (Static(a.type) ? "LOAD FACTOR " : "TIME ") + common::FormatGNoNegativeZero(s.time);
+  if (f.heading) {
+    out += ", CURRENT HEADING " + common::FormatGNoNegativeZero(f.heading->current) +
+           ", WIND HEADING " + common::FormatGNoNegativeZero(f.heading->wind);
+  }
   if (k + 1 == a.frames.size()) out += " (final state)";
   out += "\n\n   NODE POSITIONS AND DISPLACEMENTS (from the start of the subanalysis)\n";
   out +=
@@ -98,6 +103,69 @@ std::string FrameText(const model::Model& m, const AnalysisResult& a, std::size_
   return out;
 }
 
+/// A heading sweep's table (7.1.15 note 1): per output heading the SURF and WIND headings,
+/// each rigid body's horizontal offset from the start and its yaw (the up component of its
+/// rotation vector, degrees), the tension of every element attached to a body (the lines at
+/// their fairleads) and the load on every other constrained node (the anchors).
+std::string SweepTable(const model::Model& m, const AnalysisResult& a) {
+  const model::Gravity& g = m.flags.gravity;
+  if (a.frames.empty() || !a.frames.front().heading || g.axis < 0) return {};
+  const int h0 = g.axis == 0 ? 1 : 0;
+  const int h1 = 3 - g.axis - h0;
+  std::vector<int> lines;
+  for (int e = 0; e < m.element_count(); ++e) {
+    const model::Element& el = m.elements[static_cast<std::size_t>(e)];
+    for (const model::NodeId& n : el.nodes) {
+      if (m.nodes[static_cast<std::size_t>(n.index())].role == model::NodeRole::kSlave) {
+        lines.push_back(e);
+        break;
+      }
+    }
+  }
+  const auto fmt = [](double v) { return Pad(common::FormatGNoNegativeZero(v), 12); };
+  std::string head = "     CURRENT        WIND";
+  for (const model::RigidBody& b : m.rigid_bodies) {
+    const std::string n = std::to_string(b.position_node.number);
+    head += Pad("DX" + n, 12) + Pad("DY" + n, 12) + Pad("YAW" + n, 12);
+  }
+  for (int e : lines)
+    head += Pad("T" + std::to_string(m.elements[static_cast<std::size_t>(e)].id.number), 12);
+  for (const solve::Reaction& r : a.frames.front().reactions) {
+    if (m.nodes[static_cast<std::size_t>(r.node.index())].role == model::NodeRole::kPoint) {
+      head += Pad("R" + std::to_string(r.node.number), 12);
+    }
+  }
+  std::string out =
+      "\n   HEADING SWEEP (headings in degrees; DX, DY the horizontal offsets of each "
+      "body from the start; YAW its turn in degrees; T the tensions of the lines at "
+      "the bodies; R the load on each anchor)\n" +
+      head + "\n";
+  constexpr double kDegree = 3.14159265358979323846 / 180.0;
+  for (const Frame& f : a.frames) {
+    if (!f.heading) continue;
+    const model::State& s = f.state;
+    out += fmt(f.heading->current) + fmt(f.heading->wind);
+    for (const model::RigidBody& b : m.rigid_bodies) {
+      const int p = 3 * b.position_node.index();
+      const int q = 3 * b.angle_node.index();
+      const auto d = [&](int c) {
+        return c < s.positions.size() && c < a.start.positions.size()
+                   ? s.positions[c] - a.start.positions[c]
+                   : 0.0;
+      };
+      out += fmt(d(p + h0)) + fmt(d(p + h1)) + fmt(-g.sign * d(q + g.axis) / kDegree);
+    }
+    for (int e : lines) out += fmt(e < s.tensions.size() ? s.tensions[e] : 0.0);
+    for (const solve::Reaction& r : f.reactions) {
+      if (m.nodes[static_cast<std::size_t>(r.node.index())].role == model::NodeRole::kPoint) {
+        out += fmt(r.force.norm());
+      }
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string Report(const CheckedDeck& checked, const RunResult& result, const std::string& file) {
@@ -122,6 +190,7 @@ std::string Report(const CheckedDeck& checked, const RunResult& result, const st
       const model::Model* m = a.model ? a.model.get() : p.model.get();
       if (m != nullptr) {
         for (std::size_t f = 0; f < a.frames.size(); ++f) out += FrameText(*m, a, f);
+        out += SweepTable(*m, a);
       }
       if (const analysis::ModeDetail* md = a.mode()) {
         if (!md->report.empty()) out += "\n" + md->report;

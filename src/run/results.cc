@@ -84,6 +84,12 @@ Json FrameJson(const model::Model& m, const Frame& f) {
   const model::State& s = f.state;
   Json frame;
   frame["time"] = Number(s.time);
+  if (f.heading) {
+    Json h;
+    h["current"] = Number(f.heading->current);
+    h["wind"] = Number(f.heading->wind);
+    frame["heading"] = std::move(h);
+  }
   Json nodes = Json::array();
   for (int i = 0; i < m.node_count() && 3 * i + 2 < s.positions.size(); ++i) {
     const model::NodeId id = model::NodeId::FromIndex(i);
@@ -172,6 +178,7 @@ Json AnalysisJson(const model::Model* m, const AnalysisResult& a) {
   j["status"] = std::string(solve::ToString(a.status));
   j["messages"] = a.messages;
   j["iterations"] = a.iterations;
+  if (!a.heading_iterations.empty()) j["heading_iterations"] = a.heading_iterations;
   j["residual"] = Number(a.residual);
   j["line"] = a.pos.line;
   if (a.restarted) j["restarted"] = true;

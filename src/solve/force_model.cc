@@ -88,6 +88,8 @@ LoadFactors ForceModel::FactorsAt(double load_factor) const {
         RampFactor(loads_.set_ramps[static_cast<std::size_t>(s)], load_factor);
   }
   f.fluid = RampFactor(loads_.fluid_ramp, load_factor);
+  f.current = RampFactor(surface_.current_ramp(), load_factor);
+  f.wind = RampFactor(surface_.wind_ramp(), load_factor);
   return f;
 }
 

@@ -283,6 +283,7 @@ bool ForceModel::Residual(const LoadFactors& f, const Eigen::VectorXd& x_in, Eig
   damping_.diagonal.setZero();
   damping_.node.setZero();
   for (ElementDrag& d : damping_.elements) d.valid = false;
+  if (!surface_.empty()) MarkSurfaceNodes();
   // DYN (SetKinematics velocities): drag from the node velocities also in still water.
   const bool flow =
       (flow_.index >= 0 || flow_.override_field || kinematics_.moving) && !model_->fluids.empty();
@@ -293,6 +294,10 @@ bool ForceModel::Residual(const LoadFactors& f, const Eigen::VectorXd& x_in, Eig
     }
   }
   if (!seabed_.contacts.empty()) AddSeabed(x, r);
+  if (!surface_.empty() && !AddSurfaceLoads(f, x, r, why)) {
+    r->setZero();
+    return false;
+  }
   damping_.diagonal += damping_.node;  // the bodies' and the seabed's diagonal
   if (!AddElementForces(x, r, why)) {
     r->setZero();
@@ -345,6 +350,7 @@ bool ForceModel::Tangent(double load_factor, const Eigen::VectorXd& x_in,
   std::fill(v, v + nnz, 0.0);
   if (!AddRigidCurvature(load_factor, x, v, why)) return false;
   if (!AddElementStiffness(x, options, v, why)) return false;
+  if (!surface_.empty()) AddSurfaceStiffness(load_factor, x, v);
   if (!seabed_.contacts.empty()) AddSeabedStiffness(x, v);
   if (options.damping > 0.0) AddNumericalDamping(options.damping, v);
   const std::vector<bool>& free = constraints_.free;

@@ -128,6 +128,8 @@ bool ForceModel::AddBodyDrag(double factor, double flow_factor, const Eigen::Vec
     const model::BodyLocation& bl = m.body_locations[i];
     const model::Body& body = m.bodies[static_cast<std::size_t>(bl.body_index)];
     const int n = bl.node.index();
+    // At a surface limit a buoy takes SURF and WIND through BSCD and BWND instead.
+    if (surface_.is_surface_buoy(n) && on_surface_[static_cast<std::size_t>(n)]) continue;
     const Eigen::Vector3d p = x.segment<3>(3 * n);
     if (cached) {
       v = flow_factor * flow_.cached_node.segment<3>(3 * n);

@@ -114,4 +114,33 @@ bool ForceModel::AddRigidCurvature(double load_factor, const Eigen::VectorXd& xs
   return true;
 }
 
+void ForceModel::MarkSurfaceNodes() {
+  // A buoy takes BSCD and BWND while a surface limit holds it (7.1.16 note 4).
+  std::fill(on_surface_.begin(), on_surface_.end(), false);
+  for (const LimitPoint& lp : constraints_.limits) {
+    if (lp.imposed && model_->limits[static_cast<std::size_t>(lp.limit_index)].kind ==
+                          model::LimitKind::kSurface) {
+      on_surface_[static_cast<std::size_t>(lp.node)] = true;
+    }
+  }
+}
+
+bool ForceModel::AddSurfaceLoads(const LoadFactors& f, const Eigen::VectorXd& xs,
+                                 Eigen::VectorXd* r, std::string* why) {
+  return surface_.Add(f.current, f.wind, xs, on_surface_, r, why);
+}
+
+void ForceModel::AddSurfaceStiffness(double load_factor, const Eigen::VectorXd& xs,
+                                     double* v) const {
+  const std::vector<bool>& free = constraints_.free;
+  const auto add = [&](int row, int col, double value) {
+    if (!free[static_cast<std::size_t>(row)] || !free[static_cast<std::size_t>(col)]) return;
+    const int slot = PatternSlot(row, col);
+    if (slot >= 0) v[slot] += value;
+  };
+  surface_.AddRestoringStiffness(xs, add);
+  const LoadFactors f = FactorsAt(load_factor);
+  surface_.AddLoadStiffness(f.current, f.wind, xs, add);
+}
+
 }  // namespace seadyn::solve

@@ -28,11 +28,21 @@ bool ForceModel::Setup(const model::Subanalysis& sub, const StaticContext& conte
   label_ = sub.label;
   const bool is_static = sub.type == model::SaoType::kDead || sub.type == model::SaoType::kLive;
   time_domain_ = sub.time_domain();
+  heading_sweep_ = sub.type == model::SaoType::kLive && sub.steps.heading_increment != 0.0;
   if (!CheckSubanalysis(sub, is_static, start, &errors)) return false;
   CheckNotSupported(is_static || sub.type == model::SaoType::kMode, &errors);
   rigid_.Setup(*model_);
   for (const std::string& e : rigid_.errors()) errors.Add(label_ + ": " + e);
+  std::vector<std::string> surface_errors;
+  if (!surface_.Setup(*model_, sub, rigid_, &surface_errors)) {
+    for (const std::string& e : surface_errors) errors.Add(label_ + ", " + e);
+  }
+  on_surface_.assign(static_cast<std::size_t>(model_->node_count()), false);
   if (errors.any()) return false;
+  if (surface_.has_flow() && (surface_.current_ramp() != model::Ramp::kHold ||
+                              surface_.wind_ramp() != model::Ramp::kHold)) {
+    loads_.incremental = true;
+  }
   constraints_.held_by_body.assign(static_cast<std::size_t>(3 * model_->node_count()), false);
   for (int c : rigid_.held_components())
     constraints_.held_by_body[static_cast<std::size_t>(c)] = true;

@@ -77,9 +77,47 @@ void RigidBodies::Setup(const model::Model& m) {
                           ") is held, and that line must lie along a global axis");
       }
     }
+    if (rb.kind == model::RigidBodyKind::kShip) {
+      b.ship = rb.ship_index;
+      HoldShip(m, rb, b);
+    }
     bodies_.push_back(std::move(b));
   }
   theta_.assign(bodies_.size(), Eigen::Vector3d::Zero());
+}
+
+void RigidBodies::HoldShip(const model::Model& m, const model::RigidBody& rb, const Body& b) {
+  // 6.15 note 1: without restoring coefficients a ship is held in heave, roll and pitch. A
+  // coefficient of kHeldRestoring or more (the default 1e22) holds its motion.
+  const model::Ship& ship = m.ships[static_cast<std::size_t>(rb.ship_index)];
+  const model::Gravity& g = m.flags.gravity;
+  const std::string name = "SHIP AT NODE " + std::to_string(rb.position_node.number);
+  if (g.axis < 0) {
+    errors_.push_back(name +
+                      ": a ship needs gravity (IDIR on the PROB record) to know its "
+                      "heave, roll and pitch");
+    return;
+  }
+  if (ship.restoring[0] >= kHeldRestoring) held_.push_back(3 * b.position + g.axis);
+  const bool roll = ship.restoring[1] >= kHeldRestoring;
+  const bool pitch = ship.restoring[2] >= kHeldRestoring;
+  if (roll != pitch) {
+    errors_.push_back(name +
+                      ": roll and pitch are held together or restored together (SHIP "
+                      "words 20 and 21 both given or both left at their default)");
+    return;
+  }
+  if (!roll) return;
+  const Eigen::Vector3d theta0 = m.nodes[static_cast<std::size_t>(b.angle)].position;
+  for (int j = 0; j < 3; ++j) {
+    if (j == g.axis) continue;
+    if (theta0[j] != 0.0) {
+      errors_.push_back(name + ": a ship held in roll and pitch starts level: its angle node " +
+                        std::to_string(b.angle + 1) + " must have 0 in its horizontal components");
+      return;
+    }
+    held_.push_back(3 * b.angle + j);
+  }
 }
 
 void RigidBodies::Position(Eigen::VectorXd* x) const {

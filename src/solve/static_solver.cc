@@ -147,6 +147,11 @@ StaticOptions StaticOptions::FromSubanalysis(const model::Subanalysis& sub) {
   o.steps = std::max(sub.steps.steps, 1);
   o.startup_substeps = sub.steps.startup_substeps;
   o.print_steps = sub.output.print_steps;
+  if (sub.type == model::SaoType::kLive) {
+    o.heading_increment = sub.steps.heading_increment;
+    o.heading_total = sub.steps.heading_total;
+    o.heading_output_interval = sub.output.interval;
+  }
   return o;
 }
 
@@ -218,6 +223,7 @@ void AppendFrame(ForceModel& problem, double load_factor, const Eigen::VectorXd&
   f.load_factor = load_factor;
   f.state = problem.MakeState(load_factor, x);
   f.reactions = problem.Reactions(r);
+  if (problem.heading_sweep()) f.heading = problem.surface_loads().headings();
   frames->push_back(std::move(f));
 }
 
@@ -258,6 +264,7 @@ class StaticRun {
     switch (o_.method) {
       case SolutionMethod::kMnr:
         Mnr();
+        if (converged_ && o_.heading_increment != 0.0) Sweep();
         break;
       case SolutionMethod::kRfb:
       case SolutionMethod::kSli:
@@ -639,6 +646,63 @@ class StaticRun {
     converged_ = true;
   }
 
+  /// The heading sweep (7.1.15 note 1) after the load steps: the SURF and WIND headings turn
+  /// by HEDINC to HEDEND, each heading an MNR step at λ = 1 from the last equilibrium; a step
+  /// that fails is halved (KONVRT times). Frames at OUTP's angle interval DTOUT (every heading
+  /// when not given), the last one by Finish.
+  void Sweep() {
+    const double total = std::abs(o_.heading_total);
+    const double inc = std::abs(o_.heading_increment);
+    const double sign = o_.heading_increment < 0.0 ? -1.0 : 1.0;
+    const double interval = std::abs(o_.heading_output_interval);
+    const double eps = 1e-9 * std::max(inc, 1.0);
+    const SurfaceLoads& surface = p_.surface_loads();
+    AppendFrame(p_, 1.0, x_, r_, &result_.frames);
+    double turned = 0.0;  // |turn| reached
+    double next_output = interval;
+    double size = inc;
+    int reductions = 0;
+    int reductions_before = 0;
+    while (turned < total - eps) {
+      // The headings HEDINC apart from the start; a reduced step ends on the next of them.
+      const double grid = std::min((std::floor((turned + eps) / inc) + 1.0) * inc, total);
+      const double target = std::min(turned + size, grid);
+      p_.SetSurfaceHeadings(surface.TurnedBy(sign * target));
+      p_.SaveLimits();
+      x_old_ = x_;
+      const int before = iterations_;
+      if (MnrStep(1.0, /*first=*/false, /*fresh_tangent=*/reductions > 0, 0.0) ==
+          StepOutcome::kConverged) {
+        turned = target;
+        reductions_before += iterations_ - before;
+        if (std::abs(turned - grid) > eps) continue;  // part of a reduced step
+        reductions = 0;
+        size = inc;
+        heading_iterations_.push_back(reductions_before);
+        reductions_before = 0;
+        const bool last = turned >= total - eps;
+        if (!last && (interval == 0.0 || turned >= next_output - eps)) {
+          AppendFrame(p_, 1.0, x_, r_, &result_.frames);
+          while (interval > 0.0 && next_output <= turned + eps) next_output += interval;
+        }
+        continue;
+      }
+      p_.RestoreLimits();
+      x_ = x_old_;
+      reductions_before += iterations_ - before;
+      if (reductions >= o_.divergence_trials) {
+        Message("DIVERGENCE IN THE HEADING CHANGE AT " + Real(sign * target) + " DEGREES");
+        p_.SetSurfaceHeadings(surface.TurnedBy(sign * turned));
+        failed_ = true;
+        return;
+      }
+      ++reductions;
+      size = 0.5 * (target - turned);
+      Message("HEADING INCREMENT REDUCED TO " + Real(size) + " AT " + Real(sign * turned) +
+              " DEGREES");
+    }
+  }
+
   // ------------------------------------------------------------------------------------------
   // RFB and SLI
 
@@ -731,6 +795,7 @@ class StaticRun {
     std::string why;
     Summary& s = result_.summary;
     s.iterations = iterations_;
+    result_.heading_iterations = heading_iterations_;
     // The final state: the last converged/completed one.
     const Eigen::VectorXd& xf = failed_ ? x_old_ : x_;
     if (!Finite(xf) || !p_.Residual(lambda_final_, xf, &r_, &why)) {
@@ -768,6 +833,7 @@ class StaticRun {
   double lambda_final_ = 0.0;
   int iterations_ = 0;
   int factorizations_ = 0;
+  std::vector<int> heading_iterations_;  // MNR iterations of each heading of the sweep
   int steps_since_tangent_ = 0;
   bool failed_ = false;
   bool converged_ = false;

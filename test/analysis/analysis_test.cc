@@ -31,7 +31,7 @@ const char* const kChain =
     "DYN\nLOAD,1,5,0,0,5\nLVAR,1\nTIME,0.01,0.5\nOUTP,,0.25\n"
     "MODE\n"
     "CHEK\n    LINE,1,0,,500\n    DONE\n"
-    "LIVE\nSURF,2,45\n"
+    "TSSS\nTIME,0.1,0.2\nSURF,2,45\n"
     "END\n";
 
 AnalysisOutput RunSao(const Case& c, const deck::Sao& sao, const model::State& start,
@@ -82,13 +82,13 @@ TEST(AnalysisTest, UnsupportedRecordsFailBeforeSolving) {
   const auto c = test_support::LoadDeck(kChain, true);
   ASSERT_TRUE(c->built);
   const deck::Sao& live = c->sao(4);
-  ASSERT_EQ(live.type, deck::SaoType::kLive);
+  ASSERT_EQ(live.type, deck::SaoType::kTsss);
   const std::unique_ptr<Analysis> a = MakeAnalysis(live.type);
   AnalysisContext context;
   const AnalysisInput in{c->model(), live, c->state(), context};
   const std::vector<std::string> why = a->Unsupported(in);
-  ASSERT_EQ(why, (std::vector<std::string>{"SURF record (line 27): surface currents are not "
-                                           "supported yet"}));
+  ASSERT_EQ(why, (std::vector<std::string>{"SURF record (line 28): surface currents in TSSS are "
+                                           "not supported yet (LIVE runs them)"}));
   const AnalysisOutput out = a->Run(in);
   EXPECT_TRUE(out.summary.failed());
   EXPECT_EQ(out.summary.messages, why);

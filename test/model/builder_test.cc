@@ -687,7 +687,7 @@ TEST(BuilderShips, ShipIsARigidBodyWithDefaultWaterDepth) {
   const Built b = Build(
       "PROB;5,1,-2\nFLUI;0,1\nMATE;1,,.1,.5,W9,1.E4,1\nNODE\n1,,0,-100,0,1,1,1\n2,,100,-50\n"
       "3,,300,0\n4,,0,0,0\n5,,298,-4,0,3,3,3\nELEM;1,1,2,,1\n"
-      "SHIP;3,0,W7,500,,,480,60,20,12000\n");
+      "SHIP;3,0,W4,.002,W7,500,,,480,60,20,12000,W24,0\n");
   ASSERT_CLEAN(b);
   const Model& m = b.model();
   ASSERT_EQ(m.ships.size(), 1u);
@@ -715,9 +715,10 @@ TEST(BuilderShips, ShipDataAndDepthErrors) {
   EXPECT_EQ(Build("PROB;4,1,-2,,,,,-1\n" + head + "SHIP;3,1,W12,30,W23,25\n").errors(),
             Errors{"SHIP record 1, word 23 (WDEPTH): DEPTH CORRECTION ERROR -- SHIP DRAFT EXCEEDS "
                    "WATER DEPTH: the draft 30 is not less than the water depth 25"});
-  EXPECT_EQ(Build("PROB;4,1,-2\n" + head + "SHIP;3,0,W7,500,,,480,60,,12000\n").errors(),
-            Errors{"SHIP record 1, word 12 (SDRFT): analytical load functions (LSHP = 0, appendix "
-                   "G) need the ship's draft"});
+  EXPECT_EQ(
+      Build("PROB;4,1,-2\n" + head + "SHIP;3,0,W4,.002,W7,500,,,480,60,,12000,W24,0\n").errors(),
+      Errors{"SHIP record 1, word 12 (SDRFT): analytical load functions (LSHP = 0, appendix "
+             "G) need the ship's draft"});
   EXPECT_EQ(Build("PROB;4,1,-2\n" + head + "SHIP;4\n").errors(),
             (Errors{"SHIP record 1, word 1 (ISHIP): the ship at node 4 needs node 5 for its angles "
                     "(a rigid body is a node pair, section 6.14 note 1), but PROB declares 4 "
@@ -731,7 +732,14 @@ TEST(BuilderShips, ShipDataAndDepthErrors) {
                     "SHIP record 1, word 12 (SDRFT): analytical load functions (LSHP = 0, appendix "
                     "G) need the ship's draft",
                     "SHIP record 1, word 13 (SDSP): analytical load functions (LSHP = 0, appendix "
-                    "G) need the ship's volume displacement"}));
+                    "G) need the ship's volume displacement",
+                    "SHIP record 1, word 4 (CR): analytical load functions (LSHP = 0) need CR = "
+                    "C_r + dC_f (note 5): the residuary coefficient comes from Altman's Figure 38 "
+                    "(appendix G), which the manual does not reproduce",
+                    "SHIP record 1, word 24 (L90): analytical load functions (LSHP = 0) need L90, "
+                    "the beam-flow centre of pressure forward of midships over the length (G-12; "
+                    "0.056 for the DD-692, -0.138 for the EC-2): the manual interpolates it by "
+                    "block coefficients it does not give"}));
 }
 
 // ---------------------------------------------------------------------------------------------

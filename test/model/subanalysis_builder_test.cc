@@ -167,14 +167,16 @@ TEST(SubanalysisBuilder, FixAndFreeOfASlaveAreErrors) {
 }
 
 TEST(SubanalysisBuilder, UnsupportedRecordsAreNamedOnce) {
-  auto c = VCase("LIVE\nSURF,2,45\nWIND,3,0\n");
+  auto c = VCase("TSSS\nTIME,0.1,0.2\nSURF,2,45\nWIND,3,0\n");
   ASSERT_TRUE(c->built);
   Subanalysis sub;
   std::vector<std::string> messages;
   EXPECT_FALSE(Build(*c, 0, &sub, &messages));
   EXPECT_EQ(JoinLines(messages),
-            "SURF record (line 16): surface currents are not supported yet\n"
-            "WIND record (line 17): surface winds are not supported yet\n");
+            "SURF record (line 17): surface currents in TSSS are not supported yet (LIVE runs "
+            "them)\n"
+            "WIND record (line 18): surface winds in TSSS are not supported yet (LIVE runs "
+            "them)\n");
   EXPECT_EQ(JoinLines(UnsupportedRecords(c->model(), c->sao(0), nullptr)), JoinLines(messages));
 }
 

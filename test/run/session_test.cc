@@ -232,10 +232,10 @@ TEST(SessionTest, FailedSolveSkipsTheProblemButTheNextProblemRuns) {
   EXPECT_TRUE(r->result.failed());
 }
 
-TEST(SessionTest, SurfaceLoadsHeadingSweepsAndStrummingAreNotSupportedYet) {
+TEST(SessionTest, SurfaceLoadsInTsssAndStrummingAreNotSupportedYet) {
   Stub stub;
   const auto r = RunDeck(std::string("LATER RECORDS;\n") + kModel +
-                             "LIVE\nSURF,2,45\nWIND,10,90\nSTEP,1,,10,90\n"
+                             "TSSS\nTIME,1,2\nSURF,2,45\nWIND,10,90\nSTEP,1\n"
                              "NEW\n'STRUM'\n" +
                              kModel +
                              "STRU;2,1,2\n"
@@ -244,10 +244,10 @@ TEST(SessionTest, SurfaceLoadsHeadingSweepsAndStrummingAreNotSupportedYet) {
   const AnalysisResult& live = r->result.problems[0].analyses.at(0);
   EXPECT_EQ(live.messages,
             (std::vector<std::string>{
-                "SURF record (line 12): surface currents are not supported yet",
-                "WIND record (line 13): surface winds are not supported yet",
-                "STEP record (line 14), words 4-5 (HEDINC, HEDEND): heading sweeps are not "
-                "supported yet"}));
+                "SURF record (line 13): surface currents in TSSS are not supported yet (LIVE runs "
+                "them)",
+                "WIND record (line 14): surface winds in TSSS are not supported yet (LIVE runs "
+                "them)"}));
   // DEAD has no flow to amplify; a LIVE with CEPS = 0 runs; the default CEPS does not.
   const ProblemResult& p2 = r->result.problems[1];
   ASSERT_EQ(p2.analyses.size(), 3U);
@@ -256,22 +256,21 @@ TEST(SessionTest, SurfaceLoadsHeadingSweepsAndStrummingAreNotSupportedYet) {
   EXPECT_EQ(
       p2.analyses[2].messages,
       std::vector<std::string>{
-          "STRU record 1 (line 26): strumming (drag amplification) is not supported yet: this "
+          "STRU record 1 (line 27): strumming (drag amplification) is not supported yet: this "
           "LIVE has CEPS (SOLU word 10) = 0.0001 (the default); give CEPS = 0 to run it "
           "without"});
   EXPECT_EQ(stub.calls.size(), 2U);
 }
 
-TEST(SessionTest, ShipsAreNotSupportedYet) {
+TEST(SessionTest, AShipsDeckRunsItsStatics) {
   Stub stub;
   const auto r = RunDeck(
       "SHIP;\nPROB;5,1,-2\nFLUI;0,1\nMATE;1,,.1,.5,W9,1.E4,1\nNODE\n1,,0,-100,0,1,1,1\n"
       "2,,100,-50\n3,,300,0\n4,,0,0,0\n5,,298,-4,0,3,3,3\nELEM;1,1,2,,1\n"
-      "SHIP;3,0,W7,500,,,480,60,20,12000\nDEAD\nEND\n",
+      "SHIP;3,0,W4,.002,W7,500,,,480,60,20,12000,W24,0\nDEAD\nEND\n",
       &stub);
-  EXPECT_TRUE(stub.calls.empty());
-  EXPECT_EQ(r->result.problems[0].analyses.at(0).messages,
-            std::vector<std::string>{"SHIP record 1 (line 12): ships are not supported yet"});
+  EXPECT_EQ(stub.calls.size(), 1U);
+  EXPECT_TRUE(r->result.problems[0].analyses.at(0).messages.empty());
 }
 
 TEST(SessionTest, NonFiniteResultFailsTheSubanalysis) {

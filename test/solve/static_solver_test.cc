@@ -627,13 +627,14 @@ TEST(StaticSolverTest, StepSizeGrowsBackAfterJmpdtGoodSteps) {
   EXPECT_NEAR(Position(r.state, 2).y(), -3.0 * std::tan(t), 1e-8);
 }
 
-TEST(StaticSolverTest, UnsupportedRecordFailsClearly) {
+TEST(StaticSolverTest, ASurfaceCurrentWithoutGravityFailsClearly) {
   auto c = Load(VDeck("LIVE\nSURF,2,45\n"));
   ASSERT_TRUE(c->built);
   const StaticResult r = RunAll(*c)[0];
   EXPECT_EQ(r.summary.status, SolveStatus::kFailed);
   EXPECT_EQ(Join(r.summary.messages),
-            "SURF record (line 14): surface currents are not supported yet\n");
+            "LIVE subanalysis, SURF record, word 3 (CAD): headings turn about the up axis, and "
+            "this problem has no gravity (IDIR on the PROB record)\n");
 }
 
 // ---------------------------------------------------------------------------------------------

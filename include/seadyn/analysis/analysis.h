@@ -36,6 +36,8 @@ namespace seadyn::analysis {
 struct Frame {
   model::State state;
   std::vector<solve::Reaction> reactions;
+  /// A LIVE with a heading sweep: the SURF and WIND headings (degrees, global).
+  std::optional<solve::SurfaceHeadings> heading;
 };
 
 /// What every analysis reports.
@@ -48,6 +50,8 @@ struct AnalysisSummary {
   std::vector<std::string> messages;
   int iterations = 0;
   double residual = 0.0;  ///< last residual norm (0 when not computed)
+  /// A LIVE with a heading sweep: the MNR iterations of each heading, in sweep order.
+  std::vector<int> heading_iterations;
 
   bool failed() const { return status == solve::SolveStatus::kFailed; }
 };

@@ -407,6 +407,15 @@ struct ShipRecord {
   /// draft TSD, note 2).
   double water_depth = 0.0;
   bool water_depth_given = false;
+  /// Word 24 (our extension, doc/extensions.md): L̄90 of appendix G-12, the beam-flow centre
+  /// of pressure forward of midships over L (the manual interpolates it from tables it does
+  /// not reproduce).
+  double beam_flow_centre = 0.0;
+  bool beam_flow_centre_given = false;
+  /// Word 25 (our extension): f_h of appendix F-10 to F-12, the depth correction of the
+  /// current loads from a load table (DM-26's Graph 124 is not reproduced).
+  double depth_factor = 1.0;
+  bool depth_factor_given = false;
 };
 
 /// STRU: strum string (section 6.16): ISTRNG then the element list, at most 31 words.

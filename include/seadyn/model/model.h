@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -294,6 +295,10 @@ struct Ship {
   /// loads are in this run). 0 when unknown (external load file, no draft given).
   double water_depth = 0.0;
   bool scaled = false;  ///< LSHP != 0 with the dimensions (words 7-14) given: similarity scaling
+  /// SHIP word 24 (extension): L̄90 of G-12; NaN when not given.
+  double beam_flow_centre = std::numeric_limits<double>::quiet_NaN();
+  /// SHIP word 25 (extension): f_h of F-10 to F-12; NaN when not given.
+  double depth_factor = std::numeric_limits<double>::quiet_NaN();
   int record_index = 0;
 };
 

@@ -84,6 +84,14 @@ struct FlowRequest {
   int time_function = -1;      ///< DYN, TSSS: NFLVRY n > 0, multiplying the flow velocity
 };
 
+/// SURF (7.1.16) or WIND (7.1.18): a surface current or wind of one speed and heading.
+struct SurfaceFlow {
+  double speed = 0.0;       ///< CURNT / WIND (L/T)
+  double heading = 0.0;     ///< CAD / WAD (degrees, global; doc/readings.md): where it flows to
+  Ramp ramp = Ramp::kHold;  ///< KODEC(1) / KODEW(1): the load over the load steps
+  bool turns = false;       ///< KODEC(2) / KODEW(2) = 1: turns with a heading sweep
+};
+
 /// IMPA (7.1.4): a body that strikes node `node` with velocity `velocity` (L/T).
 struct Impact {
   int node = 0;
@@ -186,6 +194,9 @@ struct SolutionControl {
 struct LoadStepping {
   int steps = 1;             ///< JSTEPR
   int startup_substeps = 0;  ///< NSTUP
+  /// HEDINC (degrees, LIVE): the heading sweep's increment after the load steps; 0: none.
+  double heading_increment = 0.0;
+  double heading_total = 0.0;  ///< HEDEND (degrees): the sweep's total change
 };
 
 /// TIME words 2 and 5: a step, or the internal estimate times a factor (7.1.17 note 1).
@@ -251,7 +262,9 @@ struct Subanalysis {
   std::vector<PointLoad> loads;           ///< LOAD
   LoadVariation variation;                ///< LVAR
   std::optional<FlowRequest> flow;        ///< CURR with a flow field
-  std::vector<Impact> impacts;            ///< IMPA (DYN)
+  std::optional<SurfaceFlow> surface_current;       ///< SURF (LIVE)
+  std::optional<SurfaceFlow> wind;                  ///< WIND (LIVE)
+  std::vector<Impact> impacts;                      ///< IMPA (DYN)
   std::vector<InitialVelocity> initial_velocities;  ///< INIT (DYN)
   std::vector<SurfaceBodyMotion> surface_motions;   ///< SBUO (DYN)
   std::vector<PayoutEnd> payout_ends;               ///< PAYO (DYN, TSSS)

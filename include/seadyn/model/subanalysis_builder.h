@@ -46,6 +46,12 @@ std::vector<std::string> UnsupportedRecords(const Model& model, const deck::Sao&
 /// The options of `sao`, which need no model: its type, method and label (`label`, or
 /// "<TYPE> subanalysis"), and what its OUTP, SAVE, SOLU, STEP, TIME, MSOL and CHEK records
 /// ask for. The rest of the Subanalysis is empty.
+/// The SURF and WIND records against the problem's gravity and fluids, and a heading sweep
+/// (STEP words 4-5) against the SAO's SURF, WIND and method: errors at their words. The deck
+/// check runs it on every SAO before anything runs; BuildSubanalysis runs it too.
+void CheckSurfaceRecords(const Model& model, const deck::Sao& sao, const std::string& label,
+                         deck::SetupErrors* errors);
+
 Subanalysis SubanalysisOptions(const deck::Sao& sao, const std::string& label = {});
 
 /// Resolves `sao` for `model` starting from `start` (the State the subanalysis starts from:

@@ -33,6 +33,7 @@
 #include "seadyn/physics/time_function.h"
 #include "seadyn/solve/rigid_bodies.h"
 #include "seadyn/solve/summary.h"
+#include "seadyn/solve/surface_loads.h"
 
 namespace seadyn::physics {
 class UserModels;
@@ -123,6 +124,8 @@ struct LoadFactors {
   /// note 1: "the flow velocity ... will be multiplied by CURMUL and the appropriate time
   /// variation code for DYN and TSSS"); 1 in statics. Not applied to a flow override.
   double flow = 1.0;
+  double current = 1.0;  ///< multiplies the SURF loads (LIVE KODEC(1))
+  double wind = 1.0;     ///< multiplies the WIND loads (LIVE KODEW(1))
 };
 
 /// A component prescribed by a MOVE record (7.1.9), as the SAO gives it. DEAD, LIVE, MODE: a
@@ -166,6 +169,12 @@ class ForceModel {
   const model::Model& model() const { return *model_; }
   /// The rigid bodies (empty without slaves).
   const RigidBodies& rigid_bodies() const { return rigid_; }
+  /// SURF, WIND and the ships' restoring.
+  const SurfaceLoads& surface_loads() const { return surface_; }
+  /// A LIVE with a heading sweep (STEP words 4-5): its frames carry the headings.
+  bool heading_sweep() const { return heading_sweep_; }
+  /// The headings of SURF and WIND for the following Residual calls (a heading sweep).
+  void SetSurfaceHeadings(const SurfaceHeadings& h) { surface_.set_headings(h); }
   /// StaticContext::start_load_factor (clamped to [0, 1]; 0 for DYN, TSSS, MODE).
   double start_load_factor() const { return start_load_factor_; }
   /// The start State as given (its tensions are the dummy tensions of TangentOptions).
@@ -500,6 +509,14 @@ class ForceModel {
   /// it was not there).
   bool AddRigidCurvature(double load_factor, const Eigen::VectorXd& xs, double* v,
                          std::string* why);
+  /// on_surface_ from the imposed surface limits.
+  void MarkSurfaceNodes();
+  /// SURF, WIND and the restoring at the kinematic `xs` into r.
+  bool AddSurfaceLoads(const LoadFactors& f, const Eigen::VectorXd& xs, Eigen::VectorXd* r,
+                       std::string* why);
+  /// The restoring's and the surface loads' stiffness (SurfaceLoads) at the free entries of
+  /// the tangent values `v`.
+  void AddSurfaceStiffness(double load_factor, const Eigen::VectorXd& xs, double* v) const;
   /// The slot of entry (row, col), row ≥ col, in the tangent pattern's values, or −1.
   int PatternSlot(int row, int col) const;
   /// Adds a symmetric 3×3 `block` of element e to the matrix values `v` (the tangent's
@@ -539,6 +556,7 @@ class ForceModel {
   Eigen::VectorXd start_positions_;
   std::string label_;
   bool time_domain_ = false;
+  bool heading_sweep_ = false;
   double start_load_factor_ = 0.0;
 
   Loads loads_;
@@ -550,6 +568,8 @@ class ForceModel {
   Damping damping_;
   Assembly assembly_;
   RigidBodies rigid_;
+  SurfaceLoads surface_;
+  std::vector<bool> on_surface_;     // NN: held at a surface limit (the last Residual)
   Eigen::VectorXd rigid_x_;          // 3NN: Kinematic's result
   Eigen::VectorXd rigid_folded_at_;  // 3NN: the state of the last fold (empty: none)
   Eigen::VectorXd rigid_r_;          // 3NN: a residual for AddRigidCurvature's refresh

@@ -34,7 +34,11 @@ class RigidBodies {
     int position = 0;         ///< node k (0-based)
     int angle = 0;            ///< node k + 1
     std::vector<int> slaves;  ///< into slaves(), in numerical order
+    int ship = -1;            ///< into model::Model::ships, −1 for a mooring buoy
   };
+
+  /// A ship's restoring coefficient (SHIP words 19-21) at or above which its motion is held.
+  static constexpr double kHeldRestoring = 1e20;
 
   /// The bodies and slave offsets of `m` (its input positions and angles).
   void Setup(const model::Model& m);
@@ -61,9 +65,12 @@ class RigidBodies {
   /// J(θ)⁻ᵀ·q at the last Place (J the rotation vector's left Jacobian).
   Eigen::Vector3d Moment(int body, const Eigen::Vector3d& q) const;
 
-  /// The angle components held to keep the equations well posed: a mooring buoy with fewer
-  /// than three lines has its roll about the line between its first two slaves held (BLOC
-  /// note 2), here the rotation-vector component along that line, which must be a global axis.
+  /// The components held to keep the equations well posed: a mooring buoy with fewer than
+  /// three lines has its roll about the line between its first two slaves held (BLOC note 2),
+  /// here the rotation-vector component along that line, which must be a global axis; a ship
+  /// without restoring coefficients (6.15 note 1) its heave (the vertical component of its
+  /// position) and its roll and pitch (the horizontal components of its angles, level at the
+  /// start).
   /// Setup's messages (in the manual's style) for a buoy where it is not, one per buoy.
   const std::vector<int>& held_components() const { return held_; }
   /// For a failed factorisation at `component`: when it is a body's angle component, what that
@@ -72,6 +79,8 @@ class RigidBodies {
   const std::vector<std::string>& errors() const { return errors_; }
 
  private:
+  void HoldShip(const model::Model& m, const model::RigidBody& rb, const Body& b);
+
   std::vector<Body> bodies_;
   std::vector<Slave> slaves_;
   std::vector<int> slave_of_;           // NN

@@ -10,6 +10,7 @@
 /// section-10.3 messages; the State returned is then the last good one (never a NaN).
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ struct Frame {
   double load_factor = 0.0;  ///< λ (also state.time)
   model::State state;
   std::vector<Reaction> reactions;
+  /// A LIVE with a heading sweep: the SURF and WIND headings of this frame.
+  std::optional<SurfaceHeadings> heading;
 };
 
 struct StaticResult {
@@ -35,6 +38,8 @@ struct StaticResult {
   model::State state;
   std::vector<Frame> frames;        ///< start, OUTP intervals, end (the end frame is `state`)
   std::vector<Reaction> reactions;  ///< at the final state
+  /// A heading sweep: the MNR iterations each heading took, in sweep order.
+  std::vector<int> heading_iterations;
 };
 
 /// The solution words of SOLU, STEP and OUTP for a static method, with their defaults.
@@ -64,6 +69,10 @@ struct StaticOptions {
   int steps = 1;             ///< JSTEPR
   int startup_substeps = 0;  ///< NSTUP
   int print_steps = 0;       ///< NIPR (0: start and end only)
+  /// LIVE STEP words 4-5 (degrees): the heading sweep after the load steps (0: none).
+  double heading_increment = 0.0;
+  double heading_total = 0.0;
+  double heading_output_interval = 0.0;  ///< OUTP DTOUT: the sweep's output interval (degrees)
   /// NUP (SOLU word 11, "update option flag (let default)"), our reading: NUP = n > 0 makes
   /// MNR correct each iteration for the drag's position derivative (left out of the symmetric
   /// K_T): n defect-correction sweeps δ ← K̃⁻¹(R − K_d δ), K_d = −∂(drag)/∂x

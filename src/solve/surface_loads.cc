@@ -1,0 +1,283 @@
+// The surface current, wind and restoring on ships and surface buoys (see surface_loads.h).
+
+#include "seadyn/solve/surface_loads.h"
+
+#include <cmath>
+
+#include "seadyn/common/format.h"
+#include "seadyn/physics/rotation.h"
+
+namespace seadyn::solve {
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+double Density(const model::Model& m, int fluid) {
+  const double g = m.flags.gravity.acceleration;
+  if (fluid >= static_cast<int>(m.fluids.size()) || !(g > 0.0)) return 0.0;
+  return m.fluids[static_cast<std::size_t>(fluid)].specific_weight / g;
+}
+
+std::string G(double v) { return common::FormatG(v); }
+
+}  // namespace
+
+bool SurfaceLoads::Setup(const model::Model& m, const model::Subanalysis& sub,
+                         const RigidBodies& rigid, std::vector<std::string>* errors) {
+  const std::size_t before = errors->size();
+  ships_.clear();
+  buoys_.clear();
+  surface_buoy_.assign(static_cast<std::size_t>(m.node_count()), false);
+  const model::Gravity& g = m.flags.gravity;
+  if (sub.surface_current) {
+    const model::SurfaceFlow& s = *sub.surface_current;
+    current_ = Flow{s.speed, s.heading, s.ramp, s.turns, Density(m, 0)};
+  }
+  if (sub.wind) {
+    const model::SurfaceFlow& s = *sub.wind;
+    wind_ = Flow{s.speed, s.heading, s.ramp, s.turns, Density(m, 1)};
+  }
+  headings_ = start_headings();
+  if (g.axis < 0) {
+    if (has_flow()) {
+      errors->push_back(
+          "SURF and WIND need gravity (IDIR on the PROB record): their headings "
+          "turn about the up axis");
+    }
+    return errors->size() == before;
+  }
+  vertical_ = g.axis;
+  up_ = g.up();
+  east_ = Eigen::Vector3d::Unit(g.axis == 0 ? 1 : 0);
+  north_ = up_.cross(east_);
+  if (current_.speed != 0.0 && !(current_.density > 0.0)) {
+    errors->push_back(
+        "SURF record: the surface current needs the water's specific weight "
+        "(FLUI record 1)");
+  }
+  if (wind_.speed != 0.0 && !(wind_.density > 0.0)) {
+    errors->push_back(
+        "WIND record: wind loads need the air: a second fluid (FLUI record 2, "
+        "above the water's surface) with its specific weight");
+  }
+  for (const RigidBodies::Body& b : rigid.bodies()) {
+    if (b.ship < 0) continue;
+    SetupShip(m, b.ship, errors);
+    if (!ships_.empty()) {
+      ships_.back().position = b.position;
+      ships_.back().angle = b.angle;
+    }
+  }
+  if (has_flow()) {
+    for (const model::BodyLocation& bl : m.body_locations) {
+      const model::Body& body = m.bodies[static_cast<std::size_t>(bl.body_index)];
+      if (body.wind_drag == 0.0 && body.current_drag == 0.0) continue;
+      buoys_.push_back(Buoy{bl.node.index(), body.wind_drag, body.current_drag});
+      surface_buoy_[static_cast<std::size_t>(bl.node.index())] = true;
+    }
+  }
+  return errors->size() == before;
+}
+
+bool SurfaceLoads::SetupShip(const model::Model& m, int index, std::vector<std::string>* errors) {
+  const model::Ship& ship = m.ships[static_cast<std::size_t>(index)];
+  const std::string name = "SHIP record " + std::to_string(index + 1) + " (ship at node " +
+                           std::to_string(ship.node.number) + ")";
+  Ship s;
+  s.number = index + 1;
+  physics::ShipParticulars& p = s.particulars;
+  p.length = ship.length;
+  p.end_wind_area = ship.end_wind_area;
+  p.side_wind_area = ship.side_wind_area;
+  p.waterline_length = ship.waterline_length;
+  p.beam = ship.beam;
+  p.draft = ship.draft;
+  p.displacement = ship.displacement;
+  p.propeller_area = ship.propeller_area;
+  p.propeller_coefficient = ship.propeller_coefficient;
+  p.resistance_coefficient = ship.resistance_coefficient;
+  p.wetted_surface_coefficient = ship.wetted_surface_coefficient;
+  p.midship_coefficient = ship.midship_coefficient;
+  p.water_depth = ship.water_depth;
+  for (int k = 0; k < 3; ++k) {
+    s.restoring[static_cast<std::size_t>(k)] =
+        ship.restoring[static_cast<std::size_t>(k)] >= RigidBodies::kHeldRestoring
+            ? 0.0
+            : ship.restoring[static_cast<std::size_t>(k)];
+  }
+  // The heave/pitch coupling acts only when both are restored.
+  s.restoring[3] = s.restoring[0] != 0.0 && s.restoring[2] != 0.0 ? ship.restoring[3] : 0.0;
+  s.rest_height =
+      m.flags.gravity.Height(m.nodes[static_cast<std::size_t>(ship.node.index())].position);
+  s.rest_angles = m.nodes[static_cast<std::size_t>(ship.node.index() + 1)].position;
+  const bool flows = has_flow();
+  if (flows && ship.load_source != 0) {
+    errors->push_back(name + ": load tables (LSHP = " + std::to_string(ship.load_source) +
+                      ") are not supported yet; LSHP = 0 uses appendix G's built-in loads");
+    return false;
+  }
+  const std::size_t before = errors->size();
+  const auto need = [&](bool ok, int word, const char* what, const char* use) {
+    if (!ok) {
+      errors->push_back(name + ", word " + std::to_string(word) + ": appendix G's " + use +
+                        " needs the ship's " + what);
+    }
+  };
+  if (wind_.speed != 0.0) {
+    need(p.length > 0.0, 7, "total length SLT", "wind load");
+    need(p.end_wind_area + p.side_wind_area > 0.0, 9, "wind areas SAE and SAS", "wind load");
+  }
+  if (current_.speed != 0.0) {
+    need(p.length > 0.0, 7, "total length SLT", "current load");
+    need(p.waterline_length > 0.0, 10, "water-line length SLWL", "current load");
+    need(p.draft > 0.0, 12, "draft SDRFT", "current load");
+    need(p.displacement > 0.0, 13, "volume displacement SDSP", "current load");
+    if (p.draft > 0.0 && !(p.water_depth > p.draft)) {
+      errors->push_back(name +
+                        ": DEPTH CORRECTION ERROR -- SHIP DRAFT EXCEEDS WATER DEPTH (draft " +
+                        G(p.draft) + ", WDEPTH " + G(p.water_depth) + ")");
+    }
+    if (!(p.resistance_coefficient > 0.0)) {
+      errors->push_back(name +
+                        ", word 4 (CR): appendix G computes C_R from the residuary "
+                        "coefficient of Altman's Figure 38, which the manual does not reproduce: "
+                        "give CR = C_r + ΔC_f (6.15 note 5; C_f is computed)");
+    }
+    if (!std::isfinite(ship.beam_flow_centre)) {
+      errors->push_back(name +
+                        ", word 24 (L90): appendix G-12 interpolates L̄90 between the "
+                        "DD-692 and the EC-2 by block coefficients the manual does not give: "
+                        "give L̄90, the beam-flow centre of pressure forward of midships over L "
+                        "(0.056 for the DD-692, -0.138 for the EC-2)");
+    }
+    s.current.water_density = current_.density;
+    s.current.viscosity = m.fluids.empty() ? 0.0 : m.fluids.front().viscosity;
+    s.current.l90 = ship.beam_flow_centre;
+    if (!(s.current.viscosity > 0.0)) {
+      errors->push_back(name +
+                        ": appendix G-10's Reynolds number needs the water's kinematic "
+                        "viscosity (FLUI record 1)");
+    }
+  }
+  if (errors->size() != before) return false;
+  ships_.push_back(s);
+  return true;
+}
+
+SurfaceHeadings SurfaceLoads::TurnedBy(double turn) const {
+  return {current_.heading + (current_.turns ? turn : 0.0),
+          wind_.heading + (wind_.turns ? turn : 0.0)};
+}
+
+Eigen::Vector3d SurfaceLoads::Direction(double heading_deg) const {
+  const double h = heading_deg * kDegree;
+  return std::cos(h) * east_ + std::sin(h) * north_;
+}
+
+Eigen::Matrix3d SurfaceLoads::ShipAxes(const Eigen::Vector3d& theta) const {
+  const Eigen::Matrix3d r = physics::RotationMatrix(theta);
+  Eigen::Matrix3d axes;
+  axes.col(0) = -(r * east_);
+  axes.col(2) = r * up_;
+  axes.col(1) = axes.col(2).cross(axes.col(0));
+  return axes;
+}
+
+double SurfaceLoads::ShipHeading(const Eigen::Vector3d& theta) const {
+  const Eigen::Vector3d bow = physics::RotationMatrix(theta) * east_;
+  return physics::FoldHeading(std::atan2(bow.dot(north_), bow.dot(east_)) / kDegree);
+}
+
+void SurfaceLoads::ShipLoad(const Ship& s, const Eigen::Matrix3d& axes, double current_factor,
+                            double wind_factor, Eigen::Vector3d* f, double* yaw) const {
+  const auto relative = [&](double heading) {
+    const Eigen::Vector3d u = Direction(heading);
+    return std::atan2(u.dot(axes.col(1)), u.dot(axes.col(0))) / kDegree;
+  };
+  physics::ShipLocalLoad total;
+  if (current_.speed != 0.0 && current_factor != 0.0) {
+    const physics::ShipLocalLoad l = physics::BuiltinCurrentLoad(
+        s.particulars, s.current, current_.speed, relative(headings_.current));
+    total.aft += current_factor * l.aft;
+    total.starboard += current_factor * l.starboard;
+    total.yaw += current_factor * l.yaw;
+  }
+  if (wind_.speed != 0.0 && wind_factor != 0.0) {
+    const physics::ShipLocalLoad l = physics::BuiltinWindLoad(
+        s.particulars, wind_.density, wind_.speed, relative(headings_.wind));
+    total.aft += wind_factor * l.aft;
+    total.starboard += wind_factor * l.starboard;
+    total.yaw += wind_factor * l.yaw;
+  }
+  *f = total.aft * axes.col(0) + total.starboard * axes.col(1);
+  *yaw = total.yaw;
+}
+
+Eigen::Vector3d SurfaceLoads::YawLoad(const Ship& s, const Eigen::Vector3d& theta,
+                                      double current_factor, double wind_factor) const {
+  const Eigen::Matrix3d axes = ShipAxes(theta);
+  Eigen::Vector3d f;
+  double yaw = 0.0;
+  ShipLoad(s, axes, current_factor, wind_factor, &f, &yaw);
+  return physics::RotationJacobian(theta).transpose() * (yaw * axes.col(2));
+}
+
+Eigen::Matrix3d SurfaceLoads::LoadAngleStiffness(const Ship& s, const Eigen::Vector3d& theta,
+                                                 double current_factor, double wind_factor) const {
+  constexpr double kStep = 1e-6;  // radians: the loads vary on the scale of degrees
+  Eigen::Matrix3d d;
+  for (int j = 0; j < 3; ++j) {
+    Eigen::Vector3d a = theta;
+    Eigen::Vector3d b = theta;
+    a[j] += kStep;
+    b[j] -= kStep;
+    d.col(j) =
+        (YawLoad(s, a, current_factor, wind_factor) - YawLoad(s, b, current_factor, wind_factor)) /
+        (2.0 * kStep);
+  }
+  return -0.5 * (d + d.transpose());
+}
+
+bool SurfaceLoads::Add(double current_factor, double wind_factor, const Eigen::VectorXd& x,
+                       const std::vector<bool>& on_surface, Eigen::VectorXd* r,
+                       std::string* /*why*/) const {
+  for (const Ship& s : ships_) {
+    const Eigen::Vector3d theta = x.segment<3>(3 * s.angle);
+    const Eigen::Matrix3d axes = ShipAxes(theta);
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    double yaw = 0.0;
+    if (has_flow()) ShipLoad(s, axes, current_factor, wind_factor, &f, &yaw);
+    Eigen::Vector3d q = physics::RotationJacobian(theta).transpose() * (yaw * axes.col(2));
+    // Restoring (SHIP words 19-22) about the start pose, roll and pitch about the horizontal
+    // axes at the ship's heading.
+    if (s.restoring[0] != 0.0 || s.restoring[1] != 0.0 || s.restoring[2] != 0.0) {
+      Eigen::Vector3d aft = axes.col(0) - axes.col(0).dot(up_) * up_;
+      if (aft.norm() > 0.0) aft.normalize();
+      const Eigen::Vector3d starboard = up_.cross(aft);
+      const Eigen::Vector3d dtheta = theta - s.rest_angles;
+      const double heave = up_.dot(x.segment<3>(3 * s.position)) - s.rest_height;
+      const double roll = dtheta.dot(aft);
+      const double pitch = dtheta.dot(starboard);
+      f -= (s.restoring[0] * heave + s.restoring[3] * pitch) * up_;
+      q -= s.restoring[1] * roll * aft +
+           (s.restoring[2] * pitch + s.restoring[3] * heave) * starboard;
+    }
+    r->segment<3>(3 * s.position) += f;
+    r->segment<3>(3 * s.angle) += q;
+  }
+  if (!has_flow()) return true;
+  // BWND and BSCD are C_D·A (L²): F = ½ ρ C_D A |V| V (our reading; doc/readings.md), the
+  // load factor multiplying the load, not the speed.
+  const Eigen::Vector3d fc = 0.5 * current_factor * current_.density * current_.speed *
+                             current_.speed * Direction(headings_.current);
+  const Eigen::Vector3d fw =
+      0.5 * wind_factor * wind_.density * wind_.speed * wind_.speed * Direction(headings_.wind);
+  for (const Buoy& b : buoys_) {
+    if (!on_surface[static_cast<std::size_t>(b.node)]) continue;
+    r->segment<3>(3 * b.node) += b.current_area * fc + b.wind_area * fw;
+  }
+  return true;
+}
+
+}  // namespace seadyn::solve
