@@ -88,6 +88,7 @@ set(SEADYN_CORE_SOURCES
   src/physics/time_function.cc
   src/physics/user_models.cc
   src/physics/rotation.cc
+  src/physics/ship_load_table.cc
   src/deck/user_records.cc
   src/model/model.cc
   src/model/environment.cc
@@ -171,6 +172,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/physics/time_function_test.cc
   test/physics/user_models_test.cc
   test/physics/rotation_test.cc
+  test/physics/ship_load_table_test.cc
   test/deck/user_records_test.cc
   test/model/builder_test.cc
   test/model/environment_test.cc
