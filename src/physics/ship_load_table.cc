@@ -94,7 +94,7 @@ bool ShipTableFactors::IsValid(std::string* why) const {
   return true;
 }
 
-bool ShipLoadTableModel::ConvertTable(const deck::ShipLoadTable& in, const char* kind,
+bool ShipLoadTableModel::ConvertTable(const ShipForceTable& in, const char* kind,
                                       double force_factor, double length_factor,
                                       double velocity_factor, Table* out, std::string* why) const {
   const std::string header = TableHeader(kind, ship_number_);
@@ -106,8 +106,8 @@ bool ShipLoadTableModel::ConvertTable(const deck::ShipLoadTable& in, const char*
     Set(why, header + ": the table has velocities but no headings");
     return false;
   }
-  bool shape = in.forces.size() == nv;
-  for (std::size_t j = 0; shape && j < nv; ++j) shape = in.forces[j].size() == nh;
+  bool shape = in.loads.size() == nv;
+  for (std::size_t j = 0; shape && j < nv; ++j) shape = in.loads[j].size() == nh;
   if (!shape) {
     Set(why, header + ": the force array does not hold " + Num(nh) + " headings for each of " +
                  Num(nv) + " velocities");
@@ -140,16 +140,16 @@ bool ShipLoadTableModel::ConvertTable(const deck::ShipLoadTable& in, const char*
   for (double v : in.velocities) out->velocities.push_back(v * velocity_factor);
   out->entries.reserve(nv * nh);
   const double moment_factor = force_factor * length_factor;
-  for (const std::vector<deck::ShipLoadCoefficients>& row : in.forces) {
-    for (const deck::ShipLoadCoefficients& c : row) {
+  for (const std::vector<ShipLocalLoad>& row : in.loads) {
+    for (const ShipLocalLoad& c : row) {
       out->entries.push_back(
-          {c.end_force * force_factor, c.side_force * force_factor, c.moment * moment_factor});
+          {c.aft * force_factor, c.starboard * force_factor, c.yaw * moment_factor});
     }
   }
   return true;
 }
 
-bool ShipLoadTableModel::ScaleWind(const deck::ShipLoadData& table, const ShipParticulars& ship,
+bool ShipLoadTableModel::ScaleWind(const ShipLoadTableData& table, const ShipParticulars& ship,
                                    bool similar, double len, std::string* why) {
   if (wind_.velocities.empty()) return true;
   const int n = ship_number_;
@@ -162,9 +162,9 @@ bool ShipLoadTableModel::ScaleWind(const deck::ShipLoadData& table, const ShipPa
   wind_end_ratio_ = wind_side_ratio_ = s * s;  // F-4
   wind_moment_ratio_ = s * s * s;              // F-5
   if (!similar) return true;
-  const double ate = table.end_wind_area * len * len;
-  const double ats = table.side_wind_area * len * len;
-  const double lt = table.length * len;
+  const double ate = table.particulars.end_wind_area * len * len;
+  const double ats = table.particulars.side_wind_area * len * len;
+  const double lt = table.particulars.length * len;
   if (!CheckDivisor("WIND", n, ate, "TSAE", "end projected wind area", "F-2", why) ||
       !CheckDivisor("WIND", n, ats, "TSAS", "side projected wind area", "F-1", why) ||
       !CheckDivisor("WIND", n, lt, "TSLT", "total length", "F-3", why) ||
@@ -179,15 +179,15 @@ bool ShipLoadTableModel::ScaleWind(const deck::ShipLoadData& table, const ShipPa
   return true;
 }
 
-bool ShipLoadTableModel::ScaleCurrent(const deck::ShipLoadData& table, const ShipParticulars& ship,
+bool ShipLoadTableModel::ScaleCurrent(const ShipLoadTableData& table, const ShipParticulars& ship,
                                       bool similar, double len, std::optional<double> depth_factor,
                                       std::string* why) {
   const int n = ship_number_;
   scaled_test_depth_ = table.test_depth * len;
-  table_propeller_area_ = table.propeller_area * len * len;
+  table_propeller_area_ = table.particulars.propeller_area * len * len;
   ship_propeller_area_ = table_propeller_area_;
   if (current_.velocities.empty()) return true;
-  const double draft = similar ? ship.draft : table.draft * len;
+  const double draft = similar ? ship.draft : table.particulars.draft * len;
   if (!(draft < ship.water_depth)) {
     Set(why, "DEPTH CORRECTION ERROR -- SHIP DRAFT EXCEEDS WATER DEPTH: ship " + std::to_string(n) +
                  "'s draft " + Real(draft) +
@@ -195,8 +195,8 @@ bool ShipLoadTableModel::ScaleCurrent(const deck::ShipLoadData& table, const Shi
     return false;
   }
   if (similar) {
-    const double lw1 = table.waterline_length * len;
-    const double d1 = table.displacement * len * len * len;
+    const double lw1 = table.particulars.waterline_length * len;
+    const double d1 = table.particulars.displacement * len * len * len;
     if (!CheckDivisor("CURRENT", n, lw1, "TSWL", "water line length", "F-6, F-7", why) ||
         !CheckDivisor("CURRENT", n, d1, "TSDSP", "volume displacement", "F-8", why) ||
         !CheckFactor("CURRENT", n, ship.displacement, "SDSP", 13, why) ||
@@ -229,7 +229,7 @@ bool ShipLoadTableModel::ScaleCurrent(const deck::ShipLoadData& table, const Shi
 }
 
 std::optional<ShipLoadTableModel> ShipLoadTableModel::Create(
-    const deck::ShipLoadData& table, int ship_number, const ShipParticulars& ship,
+    const ShipLoadTableData& table, int ship_number, const ShipParticulars& ship,
     ShipScaling scaling, const ShipTableFactors& factors, double water_density,
     std::optional<double> depth_factor, std::string* why) {
   if (!factors.IsValid(why)) return std::nullopt;
@@ -400,7 +400,7 @@ bool ShipLoadTableModel::Current(double speed, double heading_deg, ShipLocalLoad
   return true;
 }
 
-int FindEquivalentShip(const std::vector<deck::ShipLoadData>& ships, const ShipParticulars& ship,
+int FindEquivalentShip(const std::vector<ShipLoadTableData>& ships, const ShipParticulars& ship,
                        std::string* why) {
   const double cb =
       BlockCoefficient(ship.displacement, ship.waterline_length, ship.beam, ship.draft);
@@ -413,7 +413,7 @@ int FindEquivalentShip(const std::vector<deck::ShipLoadData>& ships, const ShipP
   int best = -1;
   double best_gap = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < ships.size(); ++i) {
-    const deck::ShipLoadData& s = ships[i];
+    const ShipParticulars& s = ships[i].particulars;
     const double cbi = BlockCoefficient(s.displacement, s.waterline_length, s.beam, s.draft);
     if (cbi < 0.0) continue;
     const double gap = std::fabs(cbi - cb);

@@ -17,10 +17,6 @@
 namespace seadyn::physics {
 namespace {
 
-using deck::ShipLoadCoefficients;
-using deck::ShipLoadData;
-using deck::ShipLoadTable;
-
 constexpr double kRel = 1e-12;
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
@@ -30,15 +26,15 @@ double Side(std::size_t j, std::size_t i) { return (j + 1.0) * (3.0 + 11.0 * i);
 double Moment(std::size_t j, std::size_t i) { return (j + 1.0) * (1000.0 - 170.0 * i); }
 
 /// A table of the entries above times `size`.
-ShipLoadTable Table(const std::vector<double>& velocities, const std::vector<double>& headings,
-                    double size) {
-  ShipLoadTable t;
+ShipForceTable Table(const std::vector<double>& velocities, const std::vector<double>& headings,
+                     double size) {
+  ShipForceTable t;
   t.velocities = velocities;
   t.headings = headings;
-  t.forces.resize(velocities.size());
+  t.loads.resize(velocities.size());
   for (std::size_t j = 0; j < velocities.size(); ++j) {
     for (std::size_t i = 0; i < headings.size(); ++i) {
-      t.forces[j].push_back({size * End(j, i), size * Side(j, i), size * Moment(j, i)});
+      t.loads[j].push_back({size * End(j, i), size * Side(j, i), size * Moment(j, i)});
     }
   }
   return t;
@@ -46,17 +42,16 @@ ShipLoadTable Table(const std::vector<double>& velocities, const std::vector<dou
 
 /// A table ship: wind at 10 and 20 over 0..360 (not mirrored), current at 1, 2, 3 over 0..180
 /// (mirrored), full-scale wind data (SCALE 1), test depth 40.
-ShipLoadData Tanker() {
-  ShipLoadData s;
-  s.title = "TANKER";
-  s.length = 300.0;
-  s.end_wind_area = 2000.0;
-  s.side_wind_area = 9000.0;
-  s.waterline_length = 290.0;
-  s.beam = 50.0;
-  s.draft = 12.0;
-  s.displacement = 150000.0;
-  s.propeller_area = 40.0;
+ShipLoadTableData Tanker() {
+  ShipLoadTableData s;
+  s.particulars.length = 300.0;
+  s.particulars.end_wind_area = 2000.0;
+  s.particulars.side_wind_area = 9000.0;
+  s.particulars.waterline_length = 290.0;
+  s.particulars.beam = 50.0;
+  s.particulars.draft = 12.0;
+  s.particulars.displacement = 150000.0;
+  s.particulars.propeller_area = 40.0;
   s.wind_scale = 1.0;
   s.wind = Table({10.0, 20.0}, {0.0, 30.0, 90.0, 150.0, 200.0, 300.0, 360.0}, 1.0);
   s.test_depth = 40.0;
@@ -72,7 +67,7 @@ ShipParticulars TankerItself() {
   return p;
 }
 
-std::optional<ShipLoadTableModel> Make(const ShipLoadData& t, const ShipParticulars& p,
+std::optional<ShipLoadTableModel> Make(const ShipLoadTableData& t, const ShipParticulars& p,
                                        ShipScaling scaling, const ShipTableFactors& f = {},
                                        double rho = 1.99, std::optional<double> fh = std::nullopt) {
   std::string why;
@@ -83,7 +78,7 @@ std::optional<ShipLoadTableModel> Make(const ShipLoadData& t, const ShipParticul
 }
 
 /// Create's message (and that it failed).
-std::string CreateError(const ShipLoadData& t, const ShipParticulars& p, ShipScaling scaling,
+std::string CreateError(const ShipLoadTableData& t, const ShipParticulars& p, ShipScaling scaling,
                         const ShipTableFactors& f = {}, double rho = 1.99,
                         std::optional<double> fh = std::nullopt) {
   std::string why;
@@ -114,7 +109,7 @@ void ExpectLoad(const ShipLocalLoad& got, double aft, double starboard, double y
 }
 
 TEST(ShipLoadTableTest, TableShipReproducesEntriesAndInterpolatesLinearly) {
-  const ShipLoadData t = Tanker();
+  const ShipLoadTableData t = Tanker();
   const auto m = Make(t, TankerItself(), ShipScaling::kTableShip);
   ASSERT_TRUE(m);
   for (std::size_t j = 0; j < 2; ++j) {
@@ -155,7 +150,7 @@ TEST(ShipLoadTableTest, TableShipReproducesEntriesAndInterpolatesLinearly) {
 }
 
 TEST(ShipLoadTableTest, ConversionFactorsGiveDeckUnits) {
-  const ShipLoadData t = Tanker();
+  const ShipLoadTableData t = Tanker();
   ShipTableFactors f;
   f.wind_force = 2.0;
   f.current_force = 3.0;
@@ -173,7 +168,7 @@ TEST(ShipLoadTableTest, ConversionFactorsGiveDeckUnits) {
 }
 
 TEST(ShipLoadTableTest, LastHeading180MirrorsTheTable) {
-  ShipLoadData t = Tanker();
+  ShipLoadTableData t = Tanker();
   t.wind = Table({10.0}, {0.0, 45.0, 90.0, 135.0, 180.0}, 1.0);
   const auto m = Make(t, TankerItself(), ShipScaling::kTableShip);
   ASSERT_TRUE(m);
@@ -221,7 +216,7 @@ struct SiShip {
 };
 
 TEST(ShipLoadTableTest, SimilarShipWindFollowsF1ToF5) {
-  ShipLoadData t = Tanker();
+  ShipLoadTableData t = Tanker();
   t.wind_scale = 50.0;
   const SiShip si;
   const auto m = Make(t, si.ship, ShipScaling::kSimilarShip, si.factors);
@@ -245,7 +240,7 @@ TEST(ShipLoadTableTest, SimilarShipWindFollowsF1ToF5) {
 }
 
 TEST(ShipLoadTableTest, SimilarShipCurrentFollowsF6ToF12WithDepthFactorAndPropeller) {
-  const ShipLoadData t = Tanker();
+  const ShipLoadTableData t = Tanker();
   const SiShip si;
   const double rho = 1025.0;
   const double fh = 0.85;
@@ -287,8 +282,8 @@ TEST(ShipLoadTableTest, SimilarShipCurrentFollowsF6ToF12WithDepthFactorAndPropel
 }
 
 TEST(ShipLoadTableTest, PropellerDragActsAlongTheLongitudinalFlow) {
-  ShipLoadData t = Tanker();
-  t.propeller_area = 0.0;
+  ShipLoadTableData t = Tanker();
+  t.particulars.propeller_area = 0.0;
   t.current = Table({2.0}, {0.0, 90.0, 180.0}, 0.0);  // no hull loads
   ShipParticulars p;  // the table ship's dimensions, with a propeller
   p.length = 300.0;
@@ -308,10 +303,10 @@ TEST(ShipLoadTableTest, PropellerDragActsAlongTheLongitudinalFlow) {
 }
 
 TEST(ShipLoadTableTest, NearestVelocityComparesSquaredRatios) {
-  ShipLoadData t = Tanker();
+  ShipLoadTableData t = Tanker();
   t.wind = Table({10.0, 40.0}, {0.0, 180.0}, 1.0);  // End(0, 0) = 50, End(1, 0) = 100
   t.current = Table({10.0, 40.0}, {0.0, 180.0}, 1.0);
-  t.propeller_area = 0.0;
+  t.particulars.propeller_area = 0.0;
   const auto m = Make(t, TankerItself(), ShipScaling::kTableShip);
   ASSERT_TRUE(m);
   // The boundary is the geometric mean 20, not the arithmetic 25.
@@ -336,7 +331,7 @@ TEST(ShipLoadTableTest, NearestVelocityComparesSquaredRatios) {
 }
 
 TEST(ShipLoadTableTest, HeadingOutsideTheTableIsTheManualsError) {
-  ShipLoadData t = Tanker();
+  ShipLoadTableData t = Tanker();
   t.wind = Table({10.0}, {30.0, 90.0, 150.0}, 1.0);
   t.current = Table({2.0}, {30.0, 90.0, 180.0}, 1.0);
   const auto m = Make(t, TankerItself(), ShipScaling::kTableShip);
@@ -362,7 +357,7 @@ TEST(ShipLoadTableTest, HeadingOutsideTheTableIsTheManualsError) {
 }
 
 TEST(ShipLoadTableTest, DepthFactorIsNeededWhenTheSiteDepthDiffers) {
-  const ShipLoadData t = Tanker();
+  const ShipLoadTableData t = Tanker();
   const SiShip si;  // WDEPTH 25; h_2 = 40 x 0.3048 x 100/88.392 = 13.79...
   const auto m = Make(t, si.ship, ShipScaling::kSimilarShip, si.factors);
   ASSERT_TRUE(m);
@@ -390,7 +385,7 @@ TEST(ShipLoadTableTest, DepthFactorIsNeededWhenTheSiteDepthDiffers) {
 }
 
 TEST(ShipLoadTableTest, DraftNotLessThanWaterDepthIsAnError) {
-  ShipLoadData t = Tanker();
+  ShipLoadTableData t = Tanker();
   ShipParticulars p = TankerItself();
   p.water_depth = 12.0;  // the table ship's draft
   EXPECT_EQ(CreateError(t, p, ShipScaling::kTableShip),
@@ -401,12 +396,12 @@ TEST(ShipLoadTableTest, DraftNotLessThanWaterDepthIsAnError) {
   EXPECT_EQ(CreateError(t, si.ship, ShipScaling::kSimilarShip, si.factors),
             "DEPTH CORRECTION ERROR -- SHIP DRAFT EXCEEDS WATER DEPTH: ship 3's draft 6 is not "
             "less than the water depth WDEPTH = 5");
-  t.current = ShipLoadTable{};  // no current table: the depth is not used (6.15 note 6)
+  t.current = ShipForceTable{};  // no current table: the depth is not used (6.15 note 6)
   EXPECT_TRUE(Make(t, p, ShipScaling::kTableShip));
 }
 
 TEST(ShipLoadTableTest, HeadingsMustIncreaseWithin0To360) {
-  ShipLoadData t = Tanker();
+  ShipLoadTableData t = Tanker();
   t.wind = Table({10.0}, {0.0, 90.0, 90.0, 180.0}, 1.0);
   EXPECT_EQ(CreateError(t, TankerItself(), ShipScaling::kTableShip),
             "ERROR IN WIND LOAD TABLE ON SHIP 3: the headings do not increase: heading 3 = 90 "
@@ -432,7 +427,7 @@ TEST(ShipLoadTableTest, HeadingsMustIncreaseWithin0To360) {
 }
 
 TEST(ShipLoadTableTest, ScaleIsTheModelScaleAndMustBePositive) {
-  ShipLoadData t = Tanker();
+  ShipLoadTableData t = Tanker();
   t.wind_scale = 50.0;  // model measurements: the table ship itself gets S² and S³
   const auto m = Make(t, TankerItself(), ShipScaling::kTableShip);
   ASSERT_TRUE(m);
@@ -442,7 +437,7 @@ TEST(ShipLoadTableTest, ScaleIsTheModelScaleAndMustBePositive) {
   EXPECT_EQ(CreateError(t, TankerItself(), ShipScaling::kTableShip),
             "ERROR IN WIND LOAD TABLE ON SHIP 3: SCALE = 0: the test scale factor must be "
             "positive (F-4, F-5; 1 for full-scale data)");
-  t.wind = ShipLoadTable{};  // NWIND = 0: SCALE is not used; a wind then has no table
+  t.wind = ShipForceTable{};  // NWIND = 0: SCALE is not used; a wind then has no table
   const auto no_wind = Make(t, TankerItself(), ShipScaling::kTableShip);
   ASSERT_TRUE(no_wind);
   ShipLocalLoad out;
@@ -455,8 +450,8 @@ TEST(ShipLoadTableTest, ScaleIsTheModelScaleAndMustBePositive) {
 }
 
 TEST(ShipLoadTableTest, SimilarShipNeedsTheDivisors) {
-  ShipLoadData t = Tanker();
-  t.end_wind_area = 0.0;
+  ShipLoadTableData t = Tanker();
+  t.particulars.end_wind_area = 0.0;
   const SiShip si;
   EXPECT_EQ(CreateError(t, si.ship, ShipScaling::kSimilarShip, si.factors),
             "ERROR IN WIND LOAD TABLE ON SHIP 3: the similarity scaling (F-2) divides by the "
@@ -493,19 +488,20 @@ TEST(ShipLoadTableTest, FlowAndFactorChecks) {
 }
 
 /// A file ship of block coefficient cb (L_W 10, B 10, H 20).
-ShipLoadData Block(double cb) {
-  ShipLoadData s;
-  s.waterline_length = 10.0;
-  s.beam = 10.0;
-  s.draft = 20.0;
-  s.displacement = cb * 2000.0;
+ShipLoadTableData Block(double cb) {
+  ShipLoadTableData s;
+  s.particulars.waterline_length = 10.0;
+  s.particulars.beam = 10.0;
+  s.particulars.draft = 20.0;
+  s.particulars.displacement = cb * 2000.0;
   return s;
 }
 
 TEST(ShipLoadTableTest, EquivalentShipHasTheNearestBlockCoefficient) {
-  ShipLoadData no_beam = Block(0.62);
-  no_beam.beam = 0.0;  // passed over
-  const std::vector<ShipLoadData> ships = {no_beam, Block(0.5), Block(0.6), Block(0.6), Block(0.8)};
+  ShipLoadTableData no_beam = Block(0.62);
+  no_beam.particulars.beam = 0.0;  // passed over
+  const std::vector<ShipLoadTableData> ships = {no_beam, Block(0.5), Block(0.6), Block(0.6),
+                                                Block(0.8)};
   ShipParticulars p;
   p.waterline_length = 20.0;
   p.beam = 5.0;

@@ -44,10 +44,31 @@
 #include <string>
 #include <vector>
 
-#include "seadyn/deck/ship_loads.h"
 #include "seadyn/physics/ship_particulars.h"
 
 namespace seadyn::physics {
+
+/// One wind or current table of the ship load data (appendix B), in the data's own units.
+struct ShipForceTable {
+  std::vector<double> velocities;  ///< WNDVEL / CURVEL (L T⁻¹); none: no table (NWIND, NCRNT 0)
+  std::vector<double> headings;    ///< WNDHED / CURHED (degrees), increasing
+  /// loads[j][i] at velocity j, heading i: aft = the end force WDCOE/CURCOE(I,1,J) (F),
+  /// starboard = the side force (I,2,J) (F), yaw = the moment (I,3,J) (F·L).
+  std::vector<std::vector<ShipLocalLoad>> loads;
+};
+
+/// A ship of the ship load data (appendix B) as the scaling reads it, in the data's own units.
+/// The model builder fills it from deck::ShipLoadData (physics/ does not read the deck).
+struct ShipLoadTableData {
+  /// The table ship: TSLT, TSAE, TSAS, TSWL, TSB, TSD, TSDSP, TSAP as length, end_wind_area,
+  /// side_wind_area, waterline_length, beam, draft, displacement, propeller_area (its other
+  /// fields are not used).
+  ShipParticulars particulars;
+  double wind_scale = 0.0;  ///< SCALE: test scale factor (A means 1/A scale)
+  double test_depth = 0.0;  ///< TDEPTH: test water depth (L)
+  ShipForceTable wind;
+  ShipForceTable current;
+};
 
 /// Whether the analysed ship is the table ship itself (6.15 note 2: LSHP = n with words 7-14
 /// omitted) or a similar ship scaled from it (LSHP ≠ 0 with words 7-14 given).
@@ -79,7 +100,7 @@ class ShipLoadTableModel {
   /// another shape), a table velocity ≤ 0, SCALE ≤ 0, a particular that scaling divides by
   /// being ≤ 0 (a similar ship), and (with a current table) the draft not less than WDEPTH.
   /// A table with no velocities (NWIND or NCRNT 0) is absent: evaluating it fails.
-  static std::optional<ShipLoadTableModel> Create(const deck::ShipLoadData& table, int ship_number,
+  static std::optional<ShipLoadTableModel> Create(const ShipLoadTableData& table, int ship_number,
                                                   const ShipParticulars& ship, ShipScaling scaling,
                                                   const ShipTableFactors& factors,
                                                   double water_density,
@@ -114,14 +135,14 @@ class ShipLoadTableModel {
   ShipLoadTableModel() = default;
 
   /// Converts one appendix B table to deck units and checks it (Create's rules).
-  bool ConvertTable(const deck::ShipLoadTable& in, const char* kind, double force_factor,
+  bool ConvertTable(const ShipForceTable& in, const char* kind, double force_factor,
                     double length_factor, double velocity_factor, Table* out,
                     std::string* why) const;
   /// The wind ratios of F-1..F-5 (Create's rules); `len` is FSLEN.
-  bool ScaleWind(const deck::ShipLoadData& table, const ShipParticulars& ship, bool similar,
+  bool ScaleWind(const ShipLoadTableData& table, const ShipParticulars& ship, bool similar,
                  double len, std::string* why);
   /// The current ratios of F-6..F-9, h_2, the propeller areas and f_h (Create's rules).
-  bool ScaleCurrent(const deck::ShipLoadData& table, const ShipParticulars& ship, bool similar,
+  bool ScaleCurrent(const ShipLoadTableData& table, const ShipParticulars& ship, bool similar,
                     double len, std::optional<double> depth_factor, std::string* why);
   /// Checks speed and heading: kZero (out zeroed) for speed 0, kTable with `*theta` folded
   /// into [0, 360), kError with the message in *why.
@@ -158,7 +179,7 @@ class ShipLoadTableModel {
 /// TSDSP/(TSWL·TSB·TSD) is nearest the analysed ship's ∇/(L_W·B·H) (the first on a tie; ships
 /// without the four dimensions are passed over). −1 with the reason in *why when the analysed
 /// ship lacks a dimension (≤ 0) or no ship qualifies.
-int FindEquivalentShip(const std::vector<deck::ShipLoadData>& ships, const ShipParticulars& ship,
+int FindEquivalentShip(const std::vector<ShipLoadTableData>& ships, const ShipParticulars& ship,
                        std::string* why);
 
 }  // namespace seadyn::physics
