@@ -78,6 +78,7 @@ set(SEADYN_CORE_SOURCES
   src/deck/sao_option_records.cc
   src/deck/sao_check_records.cc
   src/deck/ship_loads.cc
+  src/deck/tape_file.cc
   src/deck/reader.cc
   src/deck/memory.cc
   src/deck/word_names.cc
@@ -163,6 +164,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/deck/problem_records_test.cc
   test/deck/sao_records_test.cc
   test/deck/ship_loads_test.cc
+  test/deck/tape_file_test.cc
   test/deck/reader_test.cc
   test/physics/material_law_test.cc
   test/physics/catenary_test.cc
