@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
+#include "seadyn/common/demand.h"
 #include "seadyn/common/format.h"
 
 namespace seadyn::physics {
@@ -96,6 +98,49 @@ TimeFunctionValue TabularFunction(const TimeFunctionParameters& p, double t) {
   return v;
 }
 
+TapeRecord CombineTapes(std::string file, std::vector<double> times,
+                        const std::vector<std::vector<double>>& tapes,
+                        const TimeFunctionParameters& p) {
+  const int n = static_cast<int>(p[0]);
+  SEADYN_DEMAND(n >= 1 && n <= 5 && static_cast<int>(tapes.size()) == n);
+  SEADYN_DEMAND(times.size() >= 2);
+  for (std::size_t i = 1; i < times.size(); ++i) SEADYN_DEMAND(times[i] > times[i - 1]);
+  TapeRecord r;
+  r.file = std::move(file);
+  r.tapes = n;
+  r.values.assign(times.size(), 0.0);
+  for (std::size_t k = 0; k < tapes.size(); ++k) {
+    SEADYN_DEMAND(tapes[k].size() == times.size());
+    const double scale = p[2 + k];  // SCAFACT(k + 1)
+    for (std::size_t i = 0; i < times.size(); ++i) r.values[i] += scale * tapes[k][i];
+  }
+  r.times = std::move(times);
+  return r;
+}
+
+TimeFunctionValue RandomFileFunction(const TapeRecord& record, double ttzero, double t) {
+  const std::vector<double>& times = record.times;
+  const std::vector<double>& values = record.values;
+  const double tau = t + ttzero;
+  TimeFunctionValue v;
+  // Held outside the span (a NaN time holds the first value).
+  if (!(tau >= times.front())) {
+    v.value = values.front();
+    return v;
+  }
+  if (!(tau < times.back())) {
+    v.value = values.back();
+    return v;
+  }
+  // The segment [k, k + 1] with times[k] <= tau < times[k + 1].
+  const std::size_t k =
+      static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), tau) - times.begin()) -
+      1;
+  v.rate = (values[k + 1] - values[k]) / (times[k + 1] - times[k]);
+  v.value = values[k] + v.rate * (tau - times[k]);
+  return v;
+}
+
 bool CheckTimeFunction(const TimeFunction& function, const UserModels* user, std::string* why) {
   const auto fail = [&](const std::string& what) {
     if (why != nullptr) *why = Label(function) + ": " + what;
@@ -112,7 +157,9 @@ bool CheckTimeFunction(const TimeFunction& function, const UserModels* user, std
       }
       return true;
     case 4:
-      return fail("code 4 (random file input) is not supported yet");
+      if (function.tape == nullptr)
+        return fail("code 4 (random file input): no tape file was read");
+      return true;
     default:
       break;
   }
@@ -138,6 +185,10 @@ bool EvaluateTimeFunction(const TimeFunction& function, double t, UserModelEvalu
       return true;
     case 3:
       *out = TabularFunction(function.parameters, t);
+      return true;
+    case 4:
+      if (!CheckTimeFunction(function, nullptr, why)) return false;
+      *out = RandomFileFunction(*function.tape, function.parameters[1], t);
       return true;
     default:
       break;

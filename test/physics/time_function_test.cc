@@ -6,7 +6,10 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace seadyn::physics {
 namespace {
@@ -144,14 +147,119 @@ TEST(TimeFunctionTabular, InterpolationAndEnds) {
   EXPECT_EQ(TabularPointCount(stop.parameters), 2);
 }
 
+// Code 4: a function with TPARM `tparm` on the tapes `tapes` sampled at `times`.
+TimeFunction MakeTape(int number, std::initializer_list<double> tparm, std::vector<double> times,
+                      const std::vector<std::vector<double>>& tapes) {
+  TimeFunction f = Make(number, 4, tparm);
+  f.tape = std::make_shared<const TapeRecord>(
+      CombineTapes("t.tape", std::move(times), tapes, f.parameters));
+  return f;
+}
+
+// The straight line through the samples around `tau` (x increasing), held outside them, by a
+// linear scan; `*slope` its slope (that of the segment starting at a sample, 0 outside).
+double Interpolate(const std::vector<double>& x, const std::vector<double>& y, double tau,
+                   double* slope) {
+  *slope = 0.0;
+  if (tau < x.front()) return y.front();
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+    if (tau >= x[i] && tau < x[i + 1]) {
+      *slope = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
+      return y[i] + (tau - x[i]) / (x[i + 1] - x[i]) * (y[i + 1] - y[i]);
+    }
+  }
+  return y.back();
+}
+
+TEST(TimeFunctionRandomFile, OneTapeInterpolatedLinearlyAndHeldOutside) {
+  const std::vector<double> times{0.0, 0.4, 1.0, 2.5, 2.75};
+  const std::vector<double> heave{1.0, 3.0, -1.0, 0.5, 0.5};
+  const TimeFunction f = MakeTape(3, {1, 0, 2.0}, times, {heave});
+  std::string why;
+  EXPECT_TRUE(CheckTimeFunction(f, nullptr, &why)) << why;
+  for (double t = -0.5; t <= 3.25; t += 0.0625) {
+    double slope = 0.0;
+    const double expected = 2.0 * Interpolate(times, heave, t, &slope);
+    const TimeFunctionValue v = Eval(f, t);
+    EXPECT_NEAR(v.value, expected, 1e-14) << t;
+    EXPECT_NEAR(v.rate, 2.0 * slope, 1e-13) << t;
+    EXPECT_EQ(v.acceleration, 0.0) << t;
+  }
+  // At a sample: its value and the slope of the segment that starts there.
+  EXPECT_EQ(Eval(f, 0.4).value, 6.0);
+  EXPECT_DOUBLE_EQ(Eval(f, 0.4).rate, 2.0 * (-4.0 / 0.6));
+  EXPECT_EQ(Eval(f, 0.0).rate, 2.0 * 2.0 / 0.4);
+  // Held before the first and from the last sample on.
+  EXPECT_EQ(Eval(f, -7.0).value, 2.0);
+  EXPECT_EQ(Eval(f, -7.0).rate, 0.0);
+  EXPECT_EQ(Eval(f, 2.75).value, 1.0);
+  EXPECT_EQ(Eval(f, 2.75).rate, 0.0);
+  EXPECT_EQ(Eval(f, 1e9).value, 1.0);
+  EXPECT_EQ(Eval(f, std::nan("")).value, 2.0);  // no read outside the samples
+}
+
+TEST(TimeFunctionRandomFile, TwoTapesCombinedWithTheirMultipliers) {
+  const std::vector<double> times{0.0, 1.0, 3.0, 4.0};
+  const std::vector<double> a{0.0, 2.0, 2.0, -1.0}, b{1.0, 1.0, 5.0, 0.0};
+  // NOTAPES 2, TTZERO 0, SCAFACT 1.5 and -0.25 (SCAFACT(3) beyond NOTAPES is not used).
+  const TimeFunction f = MakeTape(4, {2, 0, 1.5, -0.25, 9.0}, times, {a, b});
+  EXPECT_EQ(f.tape->tapes, 2);
+  for (double t = -0.25; t <= 4.5; t += 0.125) {
+    double sa = 0.0, sb = 0.0;
+    const double fa = Interpolate(times, a, t, &sa), fb = Interpolate(times, b, t, &sb);
+    const TimeFunctionValue v = Eval(f, t);
+    EXPECT_NEAR(v.value, 1.5 * fa - 0.25 * fb, 1e-14) << t;
+    EXPECT_NEAR(v.rate, 1.5 * sa - 0.25 * sb, 1e-14) << t;
+  }
+  EXPECT_EQ(Eval(f, 2.0).value, 1.5 * 2.0 - 0.25 * 3.0);
+  EXPECT_EQ(Eval(f, 2.0).rate, -0.25 * 2.0);
+}
+
+TEST(TimeFunctionRandomFile, TtzeroIsTheTapeTimeAtTZero) {
+  // The tape runs from 100 to 103; TTZERO 101 reads it from 101 at T = 0.
+  const std::vector<double> times{100.0, 101.0, 102.0, 103.0};
+  const std::vector<double> surge{5.0, 7.0, 4.0, 6.0};
+  const TimeFunction f = MakeTape(5, {1, 101.0, 1.0}, times, {surge});
+  for (double t = -2.0; t <= 3.0; t += 0.25) {
+    double slope = 0.0;
+    const double expected = Interpolate(times, surge, t + 101.0, &slope);
+    EXPECT_NEAR(Eval(f, t).value, expected, 1e-13) << t;
+    EXPECT_NEAR(Eval(f, t).rate, slope, 1e-13) << t;
+  }
+  EXPECT_EQ(Eval(f, 0.0).value, 7.0);
+  EXPECT_EQ(Eval(f, 0.5).value, 5.5);
+  EXPECT_EQ(Eval(f, -1.5).value, 5.0);  // tape time 99.5: before the tape, held
+  EXPECT_EQ(Eval(f, 2.5).value, 6.0);   // tape time 103.5: after it, held
+}
+
+TEST(TimeFunctionRandomFile, LongTapeBinarySearch) {
+  // 20001 unevenly spaced samples; the search must find the same segment as the scan.
+  std::vector<double> times, values;
+  double t = 0.0;
+  for (int i = 0; i <= 20000; ++i) {
+    times.push_back(t);
+    values.push_back(std::sin(0.37 * i) + 0.1 * (i % 7));
+    t += 0.01 + 0.005 * ((i * 7919) % 13);
+  }
+  const TimeFunction f = MakeTape(6, {1, 0, 1.0}, times, {values});
+  for (int j = 0; j < 2000; ++j) {
+    const double tau = times.back() * (j + 0.5) / 2000.0;
+    double slope = 0.0;
+    const double expected = Interpolate(times, values, tau, &slope);
+    EXPECT_NEAR(Eval(f, tau).value, expected, 1e-12) << tau;
+    EXPECT_NEAR(Eval(f, tau).rate, slope, 1e-9 * (1 + std::fabs(slope))) << tau;
+  }
+}
+
 TEST(TimeFunctionCodes, RandomFileUserAndUnknown) {
   std::string why;
   TimeFunctionValue v;
-  const TimeFunction random = Make(7, 4, {1, 0, 1});
+  const TimeFunction random = Make(7, 4, {1, 0, 1});  // no tape read
   EXPECT_FALSE(CheckTimeFunction(random, nullptr, &why));
-  EXPECT_EQ(why, "TFUN 7: code 4 (random file input) is not supported yet");
+  EXPECT_EQ(why, "TFUN 7: code 4 (random file input): no tape file was read");
   EXPECT_FALSE(EvaluateTimeFunction(random, 1.0, nullptr, &v, &why));
-  EXPECT_EQ(why, "TFUN 7: code 4 (random file input) is not supported yet");
+  EXPECT_EQ(why, "TFUN 7: code 4 (random file input): no tape file was read");
+  EXPECT_EQ(v.value, 0.0);
 
   const TimeFunction unknown = Make(8, 5, {});
   EXPECT_FALSE(CheckTimeFunction(unknown, nullptr, &why));
