@@ -609,6 +609,64 @@ TensRecord ParseTens(RawRecord&& rec, int ordinal, Diagnostics* diags) {
   return out;
 }
 
+// TFUN code 4 (random file input): words 3-14 under the manual's names, 15 the tape file.
+void ParseTapeWords(RecordReader& r, TfunRecord* out) {
+  const RawRecord& raw = r.record();
+  auto& p = out->parameters;
+  const int tapes = r.IntOr(3, "NOTAPES", 0);
+  const bool tapes_good = tapes >= 1 && tapes <= kMaxTapes;
+  if (!BadInteger(raw, 3) && !tapes_good) {
+    r.Error(3, "NOTAPES",
+            "the number of tapes must be 1 to " + Num(kMaxTapes) + ", found " +
+                DescribeWord(raw.Find(3)));
+  }
+  p[0] = tapes;
+  p[1] = r.Real(4, "TTZERO");
+  bool good = tapes_good && !BadNumber(raw, 4);
+  // Words 5-9 SCAFACT(1..5), then 10-14 SHIPVEL(1..5).
+  for (int word = 5; word <= 14; ++word) {
+    const bool speed = word >= 10;
+    const int k = speed ? word - 9 : word - 4;
+    const std::string name = (speed ? "SHIPVEL(" : "SCAFACT(") + Num(k) + ")";
+    const double value = r.Real(word, name);
+    p[static_cast<std::size_t>(word - 3)] = value;
+    if (BadNumber(raw, word)) {
+      good = false;
+      continue;
+    }
+    if (!tapes_good) continue;
+    if (k > tapes) {
+      if (value != 0.0) r.Warning(word, name, "ignored: NOTAPES is " + Num(tapes));
+    } else if (!speed && value == 0.0) {
+      r.Warning(word, name, "tape " + Num(k) + " adds nothing: its multiplier is 0");
+    } else if (speed && value != 0.0) {
+      r.Error(word, name,
+              "must be 0 (blank), found " + DescribeWord(raw.Find(word)) +
+                  ": a velocity gives no time shift of one function of time without a "
+                  "distance or a wave speed, which the manual does not give");
+      good = false;
+    }
+  }
+  const Word* file = raw.Find(kTapeFileWord);
+  if (file == nullptr || file->kind != WordKind::kString) {
+    r.Error(kTapeFileWord, "FILE",
+            "expected the tape file's name as a string ('path'), found " + DescribeWord(file));
+    good = false;
+  } else if (file->text.empty()) {
+    r.Error(kTapeFileWord, "FILE", "the tape file's name is empty");
+    good = false;
+  }
+  for (int word = kTapeFileWord + 1; word <= kTfunWords; ++word) {
+    if (!r.Nonzero(word)) continue;
+    r.Error(word, "TPARM" + Num(word - 2),
+            "code 4 has no word " + Num(word) +
+                " (the one tape file, word 15, holds all NOTAPES tapes), found " +
+                DescribeWord(raw.Find(word)));
+    good = false;
+  }
+  if (good) out->tape_file = file->text;
+}
+
 TfunRecord ParseTfun(RawRecord&& rec, int ordinal, Diagnostics* diags) {
   TfunRecord out;
   out.raw = std::move(rec);
@@ -622,6 +680,10 @@ TfunRecord ParseTfun(RawRecord&& rec, int ordinal, Diagnostics* diags) {
                 "1 ramp, 2 sine, 3 tabular, 4 random file, or a negative user function "
                 "number");
     out.code = 0;
+  }
+  if (out.code == 4) {
+    ParseTapeWords(r, &out);
+    return out;
   }
   for (int k = 0; k < 20; ++k) {
     out.parameters[static_cast<std::size_t>(k)] = r.Real(3 + k, "TPARM" + Num(k + 1));

@@ -927,6 +927,76 @@ TEST_F(ProblemRecordsTest, TfunErrors) {
   EXPECT_DOUBLE_EQ(def_.tfun.at(1).parameters[19], 4.0);
 }
 
+TEST_F(ProblemRecordsTest, TfunRandomFile) {
+  Parse(DataSet::kTfun, Rec({{1, "3"},
+                             {2, "4"},
+                             {3, "2"},
+                             {4, "100."},
+                             {5, "1"},
+                             {6, "-.5"},
+                             {15, "'tapes/heave.tape'"}}));
+  EXPECT_EQ(Messages(), "");
+  const TfunRecord& t = def_.tfun.at(0);
+  EXPECT_EQ(t.code, 4);
+  EXPECT_EQ(t.parameters[0], 2.0);    // NOTAPES
+  EXPECT_EQ(t.parameters[1], 100.0);  // TTZERO
+  EXPECT_EQ(t.parameters[2], 1.0);    // SCAFACT(1)
+  EXPECT_EQ(t.parameters[3], -0.5);   // SCAFACT(2)
+  EXPECT_EQ(t.parameters[12], 0.0);   // word 15 is the file, not a number
+  EXPECT_EQ(t.tape_file, "tapes/heave.tape");
+}
+
+TEST_F(ProblemRecordsTest, TfunRandomFileErrors) {
+  Parse(DataSet::kTfun, Seq({"1", "4"}));
+  Parse(DataSet::kTfun, Rec({{1, "2"}, {2, "4"}, {3, "6"}, {15, "7"}}), 2);
+  Parse(DataSet::kTfun, Rec({{1, "3"}, {2, "4"}, {3, "1.5"}, {15, "'w.tape'"}}), 3);
+  Parse(DataSet::kTfun,
+        Rec({{1, "4"}, {2, "4"}, {3, "2"}, {5, "1"}, {6, "1"}, {11, "2.5"}, {15, "w.tape"}}), 4);
+  Parse(DataSet::kTfun, Rec({{1, "5"}, {2, "4"}, {3, "1"}, {5, "1"}, {15, "''"}}), 5);
+  Parse(DataSet::kTfun,
+        Rec({{1, "6"}, {2, "4"}, {3, "1"}, {5, "x"}, {15, "'a.tape'"}, {16, "'b.tape'"}}), 6);
+  EXPECT_EQ(Messages(),
+            "t.sdn:7:1: error: TFUN record 1, word 3 (NOTAPES): the number of tapes must be 1 "
+            "to 5, found nothing\n"
+            "t.sdn:7:1: error: TFUN record 1, word 15 (FILE): expected the tape file's name as a "
+            "string ('path'), found nothing\n"
+            "t.sdn:7:21: error: TFUN record 2, word 3 (NOTAPES): the number of tapes must be 1 "
+            "to 5, found '6'\n"
+            "t.sdn:7:141: error: TFUN record 2, word 15 (FILE): expected the tape file's name as "
+            "a string ('path'), found '7'\n"
+            "t.sdn:7:21: error: TFUN record 3, word 3 (NOTAPES): expected an integer, found "
+            "'1.5'\n"
+            "t.sdn:7:101: error: TFUN record 4, word 11 (SHIPVEL(2)): must be 0 (blank), found "
+            "'2.5': a velocity gives no time shift of one function of time without a distance "
+            "or a wave speed, which the manual does not give\n"
+            "t.sdn:7:141: error: TFUN record 4, word 15 (FILE): expected the tape file's name as "
+            "a string ('path'), found 'w.tape'\n"
+            "t.sdn:7:141: error: TFUN record 5, word 15 (FILE): the tape file's name is empty\n"
+            "t.sdn:7:41: error: TFUN record 6, word 5 (SCAFACT(1)): expected a number, found "
+            "'x'\n"
+            "t.sdn:7:151: error: TFUN record 6, word 16 (TPARM14): code 4 has no word 16 (the "
+            "one tape file, word 15, holds all NOTAPES tapes), found the string 'b.tape'\n");
+  for (const TfunRecord& t : def_.tfun) EXPECT_EQ(t.tape_file, "") << t.number;
+}
+
+TEST_F(ProblemRecordsTest, TfunRandomFileWarnings) {
+  // NOTAPES 2: SCAFACT(2) blank adds nothing; SCAFACT(4) and SHIPVEL(3) are beyond NOTAPES.
+  Parse(DataSet::kTfun, Rec({{1, "7"},
+                             {2, "4"},
+                             {3, "2"},
+                             {5, "1"},
+                             {8, "3"},
+                             {12, "0.5"},
+                             {15, "'w.tape'"},
+                             {16, "0"}}));
+  EXPECT_EQ(Messages(),
+            "t.sdn:7:1: warning: TFUN record 1, word 6 (SCAFACT(2)): tape 2 adds nothing: its "
+            "multiplier is 0\n"
+            "t.sdn:7:71: warning: TFUN record 1, word 8 (SCAFACT(4)): ignored: NOTAPES is 2\n"
+            "t.sdn:7:111: warning: TFUN record 1, word 12 (SHIPVEL(3)): ignored: NOTAPES is 2\n");
+  EXPECT_EQ(def_.tfun.at(0).tape_file, "w.tape");
+}
+
 // ---------------------------------------------------------------------------------------------
 
 TEST_F(ProblemRecordsTest, OrderFollowsInput) {

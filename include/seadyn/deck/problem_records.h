@@ -437,7 +437,19 @@ struct TensRecord {
   bool from_catenary() const { return catenary_line > 0; }
 };
 
+/// TFUN code 4 (random file input): at most 5 tapes (NOTAPES, TPARM 1).
+inline constexpr int kMaxTapes = 5;
+/// TFUN code 4: the word holding the tape file's name (TPARM 13, after SHIPVEL(5)).
+inline constexpr int kTapeFileWord = 15;
+
 /// TFUN: time-function library entry (section 6.18): 22 words.
+///
+/// Code 4 (random file input) reads words 3-14 under the manual's names: NOTAPES (an integer
+/// 1-5), TTZERO, SCAFACT(1..5), SHIPVEL(1..5), which must be 0 (a nonzero SHIPVEL(k) for
+/// k <= NOTAPES is an error; see physics/time_function.h). Word 15 (FILE) is ours: the tape
+/// file's name as a string, e.g. `TFUN; 3, 4, 2, 100., 1., .5, W15 'heave.tape'`. Words 16-22
+/// are errors with code 4. A zero SCAFACT(k) for k <= NOTAPES (the tape adds nothing) and a
+/// nonzero SCAFACT or SHIPVEL beyond NOTAPES (ignored) are warnings.
 struct TfunRecord {
   RawRecord raw;
   int ordinal = 0;
@@ -447,7 +459,10 @@ struct TfunRecord {
   /// T9, F9, FB), 4 random-file input; negative = user function |code|. 0 and codes > 4 are
   /// errors.
   int code = 0;
-  std::array<double, 20> parameters{};  ///< TPARM(1..20), words 3-22
+  std::array<double, 20> parameters{};  ///< TPARM(1..20), words 3-22 (code 4: 1-12)
+  /// Code 4: word 15, the tape file's name as written (relative to the deck's directory);
+  /// empty otherwise or when the record has errors.
+  std::string tape_file;
 
   bool user_defined() const { return code < 0; }
 };
