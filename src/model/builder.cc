@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -12,6 +13,7 @@
 #include "seadyn/common/demand.h"
 #include "seadyn/common/format.h"
 #include "seadyn/deck/record_reader.h"
+#include "seadyn/deck/tape_file.h"
 #include "seadyn/model/user_model_builder.h"
 #include "seadyn/physics/user_models.h"
 
@@ -388,6 +390,30 @@ void Builder::Libraries() {
     t.code = r.code;
     t.parameters = r.parameters;
     t.record_index = i;
+    if (r.code == 4) {
+      if (r.tape_file.empty()) {
+        failed_ = true;  // the parser reported the record's error
+        continue;
+      }
+      // The tape file, read once here: relative to the deck's directory.
+      deck::TapeFile tape;
+      std::vector<std::string> errors;
+      const int tapes = static_cast<int>(r.parameters[0]);
+      if (!deck::ReadTapeFile(r.tape_file, diags_->file(), tapes, &tape, &errors)) {
+        for (const std::string& e : errors) Err(r, "TFUN", deck::kTapeFileWord, "FILE", e);
+        continue;
+      }
+      t.tape = std::make_shared<const physics::TapeRecord>(physics::CombineTapes(
+          std::move(tape.path), std::move(tape.times), tape.values, r.parameters));
+      const double ttzero = r.parameters[1], first = t.tape->times.front(),
+                   last = t.tape->times.back();
+      if (ttzero < first || ttzero >= last) {
+        Warn(r, "TFUN", 4, "TTZERO",
+             "tape time " + common::FormatG(ttzero) + " at T = 0 is outside the tape (" +
+                 common::FormatG(first) + " to " + common::FormatG(last) +
+                 "): the function holds the value of the nearest end there");
+      }
+    }
     model_.time_functions.push_back(t);
   }
 

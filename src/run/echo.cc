@@ -349,6 +349,13 @@ void EchoFlowsAndTimeFunctions(const model::Model& m, std::string* out) {
       }
       for (int k = 0; k < std::max(last, 1); ++k) *out += " " + common::FormatG(f.parameters[k]);
       *out += "\n";
+      if (f.tape != nullptr) {
+        const physics::TapeRecord& t = *f.tape;
+        *out += "       tape file " + t.file + ": " + std::to_string(t.tapes) +
+                (t.tapes == 1 ? " tape, " : " tapes, ") + std::to_string(t.times.size()) +
+                " samples, tape time " + common::FormatG(t.times.front()) + " to " +
+                common::FormatG(t.times.back()) + "\n";
+      }
     }
   }
 }

@@ -10,6 +10,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -43,8 +45,10 @@ struct Built {
 };
 
 /// Reads "T;" + `body` + "END" (so the first line of `body` is line 2) and builds problem 1.
-Built Build(const std::string& body) {
+/// `file` is the deck's name (its directory holds the files the deck names).
+Built Build(const std::string& body, const std::string& file = "t.sdn") {
   Built b;
+  b.diags = deck::Diagnostics(file);
   const std::string text = "T;\n" + body + "END\n";
   deck::Deck d = deck::ReadDeck(text, &b.diags);
   if (d.problems.empty()) {
@@ -841,6 +845,87 @@ TEST(BuilderTables, LibrariesInventoryAndStrum) {
   ASSERT_EQ(m.strum_strings.size(), 1u);
   EXPECT_EQ(m.strum_strings[0].elements,
             (std::vector<ElementId>{ElementId{3}, ElementId{2}, ElementId{1}}));
+}
+
+// TFUN code 4 (random file input): the tape file beside the deck, read at build.
+class BuilderTapes : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ =
+        (std::filesystem::path(::testing::TempDir()) / "seadyn_builder_tapes").lexically_normal();
+    std::filesystem::create_directories(dir_);
+  }
+  void Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  /// One element and the TFUN records `tfun` (the first on line 9), in `dir_/deck.sdn`.
+  Built BuildTfun(const std::string& tfun) const {
+    return Build(OneElement("1,,,,,,,,1000,1", "1,1,2,,1") + "TFUN\n" + tfun, Path("deck.sdn"));
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(BuilderTapes, TheTapesAreReadCombinedAndEvaluated) {
+  Write("sea.tape", "# T   heave  surge\n0    0      1\n1    2      1\n2    2      3\n");
+  // NOTAPES 2, TTZERO 0.5, SCAFACT 1.5 and -0.5; the file beside the deck.
+  const Built b = BuildTfun("5,4,2,0.5,1.5,-0.5,W15 'sea.tape'\n");
+  ASSERT_CLEAN(b);
+  const Model& m = b.model();
+  ASSERT_EQ(m.time_functions.size(), 1u);
+  const TimeFunction& f = m.time_functions[0];
+  EXPECT_EQ(f.code, 4);
+  ASSERT_NE(f.tape, nullptr);
+  EXPECT_EQ(f.tape->file, Path("sea.tape"));
+  EXPECT_EQ(f.tape->tapes, 2);
+  EXPECT_EQ(f.tape->times, (std::vector<double>{0.0, 1.0, 2.0}));
+  EXPECT_EQ(f.tape->values, (std::vector<double>{-0.5, 2.5, 1.5}));  // 1.5 heave - 0.5 surge
+  physics::TimeFunctionValue v;
+  std::string why;
+  ASSERT_TRUE(physics::EvaluateTimeFunction(f, 1.0, nullptr, &v, &why)) << why;
+  EXPECT_EQ(v.value, 2.0);  // tape time 1.5: halfway from 2.5 to 1.5
+  EXPECT_EQ(v.rate, -1.0);
+  EXPECT_EQ(v.acceleration, 0.0);
+  // A copy of the model shares the samples (read once).
+  const Model copy = m;
+  EXPECT_EQ(copy.time_functions[0].tape, f.tape);
+}
+
+TEST_F(BuilderTapes, TtzeroOutsideTheTapeIsAWarning) {
+  Write("short.tape", "0 1\n2 3\n");
+  const Built b = BuildTfun(
+      "1,4,1,2,1,W15 'short.tape'\n"
+      "2,4,1,-0.5,1,W15 'short.tape'\n"
+      "3,4,1,1.999,1,W15 'short.tape'\n");
+  ASSERT_TRUE(b.ok()) << b.diags.FormatAll();
+  EXPECT_EQ(b.warnings(),
+            (Errors{"TFUN record 1, word 4 (TTZERO): tape time 2 at T = 0 is outside the tape (0 "
+                    "to 2): the function holds the value of the nearest end there",
+                    "TFUN record 2, word 4 (TTZERO): tape time -0.5 at T = 0 is outside the tape "
+                    "(0 to 2): the function holds the value of the nearest end there"}));
+  EXPECT_EQ(b.model().time_functions.size(), 3u);
+}
+
+TEST_F(BuilderTapes, TapeFileErrorsAreTheRecordsWord15) {
+  Write("empty.tape", "# nothing yet\n");
+  Write("bad.tape", "0 1\n1 x\n2\n3 1\n2.5 3\n");
+  const Built b = BuildTfun(
+      "1,4,1,,1,W15 'none.tape'\n"
+      "2,4,1,,1,W15 'empty.tape'\n"
+      "3,4,1,,1,W15 'bad.tape'\n");
+  EXPECT_FALSE(b.ok());
+  const std::string deck = Path("deck.sdn"), bad = Path("bad.tape");
+  EXPECT_EQ(b.diags.FormatAll(),
+            deck + ":9:14: error: TFUN record 1, word 15 (FILE): the tape file 'none.tape' (" +
+                Path("none.tape") + ") does not exist\n" + deck +
+                ":10:14: error: TFUN record 2, word 15 (FILE): " + Path("empty.tape") +
+                ": the file holds no samples (expected lines of a time and 1 tape value)\n" + deck +
+                ":11:14: error: TFUN record 3, word 15 (FILE): " + bad +
+                ":2:3: expected a number (tape 1), found 'x'\n" + deck +
+                ":11:14: error: TFUN record 3, word 15 (FILE): " + bad +
+                ":3:2: expected 2 numbers (a time and 1 tape value), found 1\n" + deck +
+                ":11:14: error: TFUN record 3, word 15 (FILE): " + bad +
+                ":5:1: the times must increase: '2.5' follows '3' (line 4)\n");
 }
 
 // ---------------------------------------------------------------------------------------------

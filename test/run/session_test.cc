@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "seadyn/run/check.h"
+#include "seadyn/run/echo.h"
 #include "seadyn/run/restart_file.h"
 
 namespace seadyn::run {
@@ -584,6 +586,40 @@ TEST(SessionTest, RestartRecordNumberAndMissingFiles) {
             0U)
       << m;
   EXPECT_TRUE(stub.calls.empty());
+  fs::remove_all(dir);
+}
+
+TEST(CheckDeckTest, ATapeFileBesideTheDeckIsReadAndEchoed) {
+  // `seadyn check` names the deck by its path: TFUN code 4 reads its tape file beside it. The
+  // TFUN records and the file are doc/extensions.md's example.
+  const fs::path dir = fs::temp_directory_path() / "seadyn_check_tape_test";
+  fs::create_directories(dir / "tapes");
+  std::ofstream(dir / "tapes" / "heave.tape")
+      << "# tapes/heave.tape: the tape time, then one value per tape (NOTAPES of them)\n"
+         "0.0    0.12   -0.40\n"
+         "0.5    0.31,  -0.22      # blanks, tabs or a comma between fields\n"
+         "1.0    1.2D-1  0.05\n";
+  const std::string deck_path = (dir / "deck.sdn").string();
+  const std::string text =
+      "TAPE;\nPROB;2,1,-2\nMATE;1,,,,,,,,1000,1\nNODE\n1,,0,0,0,1,1,1\n2,,10\n"
+      "ELEM;1,1,2,,1\n"
+      "TFUN\n"
+      "* I, ITFCOD, NOTAPES, TTZERO, SCAFACT(1), SCAFACT(2), then word 15\n"
+      "  3, 4,      2,       .5,     1.,         -.5,        W15 'tapes/heave.tape'\n"
+      "END\n";
+  deck::Diagnostics diags(deck_path);
+  const CheckedDeck checked = CheckDeck(text, &diags);
+  EXPECT_EQ(diags.FormatAll(), "");
+  ASSERT_TRUE(checked.builds.at(0).has_value());
+  const physics::TapeRecord& tape = *checked.builds[0]->model.time_functions.at(0).tape;
+  EXPECT_EQ(tape.values, (std::vector<double>{0.12 + 0.2, 0.31 + 0.11, 0.12 - 0.025}));
+  const std::string echo = EchoDeck(checked, deck_path);
+  EXPECT_NE(echo.find("     function 3: code 4, parameters 2 0.5 1 -0.5\n"
+                      "       tape file " +
+                      (dir / "tapes" / "heave.tape").lexically_normal().string() +
+                      ": 2 tapes, 3 samples, tape time 0 to 1\n"),
+            std::string::npos)
+      << echo;
   fs::remove_all(dir);
 }
 

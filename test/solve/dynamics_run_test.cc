@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -272,6 +274,32 @@ TEST(DynamicsRun, MoveVelocityTowsTheTopNode) {
   EXPECT_GT(r.state.positions[12], 0.0);
   // The constraint code of the moved node is restored (it was fixed).
   EXPECT_EQ(r.state.fixity[0], model::Constraint::kFixed);
+}
+
+TEST(DynamicsRun, MoveFollowsATapeFile) {
+  // TFUN 2 code 4: one tape (0 -> 1 -> 0.5 over T = 0 to 1), node 1 moved in X by 0.2 F(T).
+  const std::filesystem::path tape =
+      (std::filesystem::path(::testing::TempDir()) / "seadyn_dynamics_run_move.tape")
+          .lexically_normal();
+  std::ofstream(tape) << "# T  F\n0 0\n0.5 1\n1 0.5\n";
+  std::string deck = ChainDeck(
+      "DEAD\nSOLU,,0.001,1e-10,1e-10\n"
+      "DYN\nMOVE,1,1,2,0.2,1,0,0,1,0,0\nTIME,0.01,0.75\nSOLU,DIM\n");
+  const std::string tfun1 = "TFUN\n1,1,0,0,1,1\n";
+  deck.replace(deck.find(tfun1), tfun1.size(), tfun1 + "2,4,1,0,1,W15 '" + tape.string() + "'\n");
+  auto c = Load(deck);
+  ASSERT_TRUE(c->built);
+  StaticContext sctx;
+  const StaticResult dead = SolveStatic(c->model(), c->sao(0), sctx, c->built->state);
+  ASSERT_FALSE(dead.summary.failed()) << Join(dead.summary.messages);
+  DynamicContext ctx;
+  const DynamicResult r = SolveDynamic(c->model(), c->sao(1), ctx, dead.state);
+  ASSERT_EQ(r.summary.status, SolveStatus::kCompleted) << Join(r.summary.messages);
+  // F(0.75) = 1 + (0.5 - 1) (0.25 / 0.5) = 0.75, dF/dT = -1.
+  EXPECT_NEAR(r.state.positions[0], 0.2 * 0.75, 1e-12);
+  EXPECT_NEAR(r.state.velocities[0], 0.2 * -1.0, 1e-12);
+  EXPECT_EQ(r.state.positions[1], 0.0);
+  EXPECT_GT(r.state.positions[12], 0.0);  // the chain follows
 }
 
 TEST(DynamicsRun, MasslessComponentIsAnImproperlyDefinedProblem) {

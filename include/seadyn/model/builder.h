@@ -17,8 +17,11 @@
 /// with the manual's own words in capitals where section 10.1 has a message for it:
 ///   `... PROB record, word 1 (NN): NODES OMITTED IN GENERATION: 4 of the 11 nodes are not
 ///   defined by NODE or LINE records: nodes 4, 7-9`.
+/// TFUN code 4 reads its tape file (deck/tape_file.h) here, once: a relative name is relative
+/// to the directory of diags->file(), the deck's path; the file's errors are the TFUN record's
+/// word 15 (`TFUN record 1, word 15 (FILE): /data/heave.tape:7:12: expected a number ...`).
 /// The builder never throws or aborts on user input. It runs in time linear in the size of
-/// the problem.
+/// the problem (and of its tape files).
 
 #include <optional>
 #include <vector>
