@@ -110,6 +110,7 @@ set(SEADYN_CORE_SOURCES
   src/solve/force_model_rigid.cc
   src/solve/rigid_bodies.cc
   src/solve/surface_loads.cc
+  src/solve/heading_load_tangent.cc
   src/solve/sparse_solver.cc
   src/solve/static_solver.cc
   src/solve/viscous_relaxation.cc
@@ -183,6 +184,7 @@ set(SEADYN_CORE_TEST_SOURCES
   test/model/subanalysis_builder_test.cc
   test/solve/force_model_test.cc
   test/solve/rigid_bodies_test.cc
+  test/solve/surface_loads_test.cc
   test/solve/sparse_solver_test.cc
   test/solve/static_solver_test.cc
   test/solve/static_options_test.cc

@@ -350,7 +350,7 @@ bool ForceModel::Tangent(double load_factor, const Eigen::VectorXd& x_in,
   std::fill(v, v + nnz, 0.0);
   if (!AddRigidCurvature(load_factor, x, v, why)) return false;
   if (!AddElementStiffness(x, options, v, why)) return false;
-  if (!surface_.empty()) AddSurfaceStiffness(load_factor, x, v);
+  if (!surface_.empty()) AddSurfaceStiffness(x, v);
   if (!seabed_.contacts.empty()) AddSeabedStiffness(x, v);
   if (options.damping > 0.0) AddNumericalDamping(options.damping, v);
   const std::vector<bool>& free = constraints_.free;

@@ -130,8 +130,7 @@ bool ForceModel::AddSurfaceLoads(const LoadFactors& f, const Eigen::VectorXd& xs
   return surface_.Add(f.current, f.wind, xs, on_surface_, r, why);
 }
 
-void ForceModel::AddSurfaceStiffness(double load_factor, const Eigen::VectorXd& xs,
-                                     double* v) const {
+void ForceModel::AddSurfaceStiffness(const Eigen::VectorXd& xs, double* v) const {
   const std::vector<bool>& free = constraints_.free;
   const auto add = [&](int row, int col, double value) {
     if (!free[static_cast<std::size_t>(row)] || !free[static_cast<std::size_t>(col)]) return;
@@ -139,8 +138,36 @@ void ForceModel::AddSurfaceStiffness(double load_factor, const Eigen::VectorXd& 
     if (slot >= 0) v[slot] += value;
   };
   surface_.AddRestoringStiffness(xs, add);
+}
+
+std::vector<int> ForceModel::heading_load_columns() const {
+  std::vector<int> columns;
+  if (!surface_.has_flow()) return columns;
+  for (int i = 0; i < surface_.ship_count(); ++i) {
+    for (int j = 0; j < 3; ++j) columns.push_back(3 * surface_.ship_angle_node(i) + j);
+  }
+  return columns;
+}
+
+void ForceModel::HeadingLoadJacobian(double load_factor, const Eigen::VectorXd& x,
+                                     Eigen::MatrixXd* columns) const {
+  columns->setZero();
+  if (!surface_.has_flow()) return;
   const LoadFactors f = FactorsAt(load_factor);
-  surface_.AddLoadStiffness(f.current, f.wind, xs, add);
+  const std::vector<bool>& free = constraints_.free;
+  for (int i = 0; i < surface_.ship_count(); ++i) {
+    const int p = 3 * surface_.ship_position_node(i);
+    const int a = 3 * surface_.ship_angle_node(i);
+    const Eigen::Matrix<double, 6, 3> d =
+        surface_.LoadJacobian(i, f.current, f.wind, x.segment<3>(a));
+    for (int j = 0; j < 3; ++j) {
+      if (!free[static_cast<std::size_t>(a + j)]) continue;  // a held angle does not turn
+      for (int r = 0; r < 3; ++r) {
+        if (free[static_cast<std::size_t>(p + r)]) (*columns)(p + r, 3 * i + j) = d(r, j);
+        if (free[static_cast<std::size_t>(a + r)]) (*columns)(a + r, 3 * i + j) = d(3 + r, j);
+      }
+    }
+  }
 }
 
 }  // namespace seadyn::solve

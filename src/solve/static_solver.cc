@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "seadyn/common/format.h"
+#include "seadyn/solve/heading_load_tangent.h"
 #include "seadyn/solve/sparse_solver.h"
 
 namespace seadyn::solve {
@@ -253,6 +254,7 @@ class StaticRun {
     SparseMatrix k = p_.MakeTangentMatrix();  // (a copy of the pattern; swapped, not copied)
     k_.swap(k);
     solver_.Analyze(k_);
+    heading_tangent_.Setup(p_);
   }
 
   StaticResult Run() {
@@ -305,6 +307,16 @@ class StaticRun {
   /// (messages written) when no factorisation succeeded.
   bool FormTangent(double lambda, const Eigen::VectorXd& x, bool dummy, bool ladder,
                    double damping_scale = 1.0) {
+    if (!FactorTangent(lambda, x, dummy, ladder, damping_scale)) return false;
+    // The ships' heading-dependent loads (their non-symmetric derivative) by Woodbury.
+    if (heading_tangent_.active() && !heading_tangent_.Prepare(p_, solver_, lambda, x)) {
+      Message("the tangent of the ships' heading-dependent loads is not finite");
+    }
+    return true;
+  }
+
+  bool FactorTangent(double lambda, const Eigen::VectorXd& x, bool dummy, bool ladder,
+                     double damping_scale) {
     std::string why;
     TangentOptions to;
     to.dummy_tensions = dummy;
@@ -421,6 +433,7 @@ class StaticRun {
         last_d_ = std::numeric_limits<double>::infinity();
         return StepOutcome::kDiverged;
       }
+      heading_tangent_.Apply(&delta_);
       // NUP > 0: defect correction for the drag's position derivative (StaticOptions::nup).
       for (int sweep = 0; sweep < o_.drag_corrections; ++sweep) {
         p_.DragStiffnessProduct(delta_, &trial_);
@@ -432,6 +445,7 @@ class StaticRun {
           last_d_ = std::numeric_limits<double>::infinity();
           return StepOutcome::kDiverged;
         }
+        heading_tangent_.Apply(&delta_);
       }
       double alpha = 1.0;
       if (o_.search_factor >= 0.0 && have_prev && FreeDot(*dofs, delta_, prev_delta_) < 0.0) {
@@ -725,6 +739,7 @@ class StaticRun {
       Message("the solution of the tangent equations is not finite");
       return false;
     }
+    heading_tangent_.Apply(&delta_);
     ++iterations_;
     for (int c : dofs.free_components()) trial_[c] += delta_[c];
     return Finite(trial_);
@@ -825,6 +840,7 @@ class StaticRun {
   StaticResult result_;
   SparseMatrix k_;
   SparseSolver solver_;
+  HeadingLoadTangent heading_tangent_;
   Eigen::VectorXd x_, x_old_, x_prev_, r_, rhs_, delta_, prev_delta_, trial_, r_trial_, increment_;
   double damping_ = 0.0;
   double residual_ = 0.0;

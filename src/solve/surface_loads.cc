@@ -214,29 +214,33 @@ void SurfaceLoads::ShipLoad(const Ship& s, const Eigen::Matrix3d& axes, double c
   *yaw = total.yaw;
 }
 
-Eigen::Vector3d SurfaceLoads::YawLoad(const Ship& s, const Eigen::Vector3d& theta,
-                                      double current_factor, double wind_factor) const {
+void SurfaceLoads::Loads(const Ship& s, const Eigen::Vector3d& theta, double current_factor,
+                         double wind_factor, Eigen::Vector3d* f, Eigen::Vector3d* q) const {
   const Eigen::Matrix3d axes = ShipAxes(theta);
-  Eigen::Vector3d f;
   double yaw = 0.0;
-  ShipLoad(s, axes, current_factor, wind_factor, &f, &yaw);
-  return physics::RotationJacobian(theta).transpose() * (yaw * axes.col(2));
+  ShipLoad(s, axes, current_factor, wind_factor, f, &yaw);
+  *q = physics::RotationJacobian(theta).transpose() * (yaw * axes.col(2));
 }
 
-Eigen::Matrix3d SurfaceLoads::LoadAngleStiffness(const Ship& s, const Eigen::Vector3d& theta,
-                                                 double current_factor, double wind_factor) const {
+Eigen::Matrix<double, 6, 3> SurfaceLoads::LoadJacobian(int i, double current_factor,
+                                                       double wind_factor,
+                                                       const Eigen::Vector3d& theta) const {
   constexpr double kStep = 1e-6;  // radians: the loads vary on the scale of degrees
-  Eigen::Matrix3d d;
+  const Ship& s = ships_[static_cast<std::size_t>(i)];
+  Eigen::Matrix<double, 6, 3> d = Eigen::Matrix<double, 6, 3>::Zero();
+  if (!has_flow()) return d;
+  Eigen::Vector3d fa, qa, fb, qb;
   for (int j = 0; j < 3; ++j) {
     Eigen::Vector3d a = theta;
     Eigen::Vector3d b = theta;
     a[j] += kStep;
     b[j] -= kStep;
-    d.col(j) =
-        (YawLoad(s, a, current_factor, wind_factor) - YawLoad(s, b, current_factor, wind_factor)) /
-        (2.0 * kStep);
+    Loads(s, a, current_factor, wind_factor, &fa, &qa);
+    Loads(s, b, current_factor, wind_factor, &fb, &qb);
+    d.col(j).head<3>() = -(fa - fb) / (2.0 * kStep);
+    d.col(j).tail<3>() = -(qa - qb) / (2.0 * kStep);
   }
-  return -0.5 * (d + d.transpose());
+  return d;
 }
 
 bool SurfaceLoads::Add(double current_factor, double wind_factor, const Eigen::VectorXd& x,

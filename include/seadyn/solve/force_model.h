@@ -173,6 +173,14 @@ class ForceModel {
   const SurfaceLoads& surface_loads() const { return surface_; }
   /// A LIVE with a heading sweep (STEP words 4-5): its frames carry the headings.
   bool heading_sweep() const { return heading_sweep_; }
+  /// The ships' angle components, whose turn changes the SURF and WIND loads (3 per ship;
+  /// empty without a flow). Allocates.
+  std::vector<int> heading_load_columns() const;
+  /// The columns (3NN × heading_load_columns().size()) of L = −∂(SURF, WIND loads)/∂x at those
+  /// components at (λ, x), zero at constrained rows and held angles: the non-symmetric part of
+  /// the tangent (solve/heading_load_tangent.h). `x` with the slaves placed. No allocation.
+  void HeadingLoadJacobian(double load_factor, const Eigen::VectorXd& x,
+                           Eigen::MatrixXd* columns) const;
   /// The headings of SURF and WIND for the following Residual calls (a heading sweep).
   void SetSurfaceHeadings(const SurfaceHeadings& h) { surface_.set_headings(h); }
   /// StaticContext::start_load_factor (clamped to [0, 1]; 0 for DYN, TSSS, MODE).
@@ -514,9 +522,8 @@ class ForceModel {
   /// SURF, WIND and the restoring at the kinematic `xs` into r.
   bool AddSurfaceLoads(const LoadFactors& f, const Eigen::VectorXd& xs, Eigen::VectorXd* r,
                        std::string* why);
-  /// The restoring's and the surface loads' stiffness (SurfaceLoads) at the free entries of
-  /// the tangent values `v`.
-  void AddSurfaceStiffness(double load_factor, const Eigen::VectorXd& xs, double* v) const;
+  /// The ships' restoring stiffness at the free entries of the tangent values `v`.
+  void AddSurfaceStiffness(const Eigen::VectorXd& xs, double* v) const;
   /// The slot of entry (row, col), row ≥ col, in the tangent pattern's values, or −1.
   int PatternSlot(int row, int col) const;
   /// Adds a symmetric 3×3 `block` of element e to the matrix values `v` (the tangent's

@@ -12,9 +12,9 @@
 /// point (the force on its position node, the yaw moment M about axis 3 as the generalised
 /// force J(θ)ᵀ·M on its angles).
 ///
-/// The loads follow the ship's heading; their derivative with respect to the ship's pose is
-/// not symmetric and is left out of the tangent (MNR converges without it, as with drag); the
-/// restoring's stiffness is in it.
+/// The loads follow the ship's heading; their derivative with respect to the ship's angles is
+/// not symmetric: LoadJacobian gives it for solve/heading_load_tangent.h. The restoring's
+/// stiffness is symmetric and goes into the tangent.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -69,12 +69,14 @@ class SurfaceLoads {
   template <typename AddEntry>
   void AddRestoringStiffness(const Eigen::VectorXd& x, AddEntry&& add) const;
 
-  /// The symmetric part of the SURF and WIND loads' stiffness on each ship's angles,
-  /// −½(D + Dᵀ) with D = ∂q/∂θ of the generalised yaw moment q (central differences): calls
-  /// add(row, col, value) for row ≥ col. (The forces' change with the heading is left out.)
-  template <typename AddEntry>
-  void AddLoadStiffness(double current_factor, double wind_factor, const Eigen::VectorXd& x,
-                        AddEntry&& add) const;
+  /// The ships (in SHIP order): their position and angle nodes (0-based).
+  int ship_count() const { return static_cast<int>(ships_.size()); }
+  int ship_angle_node(int i) const { return ships_[static_cast<std::size_t>(i)].angle; }
+  int ship_position_node(int i) const { return ships_[static_cast<std::size_t>(i)].position; }
+  /// −∂(SURF and WIND loads)/∂θ of ship i at angles θ (central differences): rows 0-2 its
+  /// force, rows 3-5 the generalised moment on its angles. (They do not depend on position.)
+  Eigen::Matrix<double, 6, 3> LoadJacobian(int i, double current_factor, double wind_factor,
+                                           const Eigen::Vector3d& theta) const;
 
   /// The node of every buoy that takes the surface loads at a surface limit (its CURR body
   /// drag is left out there).
@@ -115,11 +117,9 @@ class SurfaceLoads {
   };
 
   bool SetupShip(const model::Model& m, int index, std::vector<std::string>* errors);
-  /// The generalised force J(θ)ᵀ·M on ship s's angles of the SURF and WIND yaw moment.
-  Eigen::Vector3d YawLoad(const Ship& s, const Eigen::Vector3d& theta, double current_factor,
-                          double wind_factor) const;
-  Eigen::Matrix3d LoadAngleStiffness(const Ship& s, const Eigen::Vector3d& theta,
-                                     double current_factor, double wind_factor) const;
+  /// Ship s's SURF and WIND force and the generalised force J(θ)ᵀ·M of its yaw moment.
+  void Loads(const Ship& s, const Eigen::Vector3d& theta, double current_factor, double wind_factor,
+             Eigen::Vector3d* f, Eigen::Vector3d* q) const;
   /// The ship's loads in global components: force f and yaw moment about local 3 (`axes`).
   void ShipLoad(const Ship& s, const Eigen::Matrix3d& axes, double current_factor,
                 double wind_factor, Eigen::Vector3d* f, double* yaw) const;
@@ -156,21 +156,6 @@ void SurfaceLoads::AddRestoringStiffness(const Eigen::VectorXd& x, AddEntry&& ad
       // Heave/pitch coupling (the angle node follows its position node: row > column).
       if (s.restoring[3] != 0.0 && starboard[i] != 0.0) {
         add(3 * s.angle + i, h, s.restoring[3] * starboard[i]);
-      }
-    }
-  }
-}
-
-template <typename AddEntry>
-void SurfaceLoads::AddLoadStiffness(double current_factor, double wind_factor,
-                                    const Eigen::VectorXd& x, AddEntry&& add) const {
-  if (!has_flow()) return;
-  for (const Ship& s : ships_) {
-    const Eigen::Matrix3d k =
-        LoadAngleStiffness(s, x.segment<3>(3 * s.angle), current_factor, wind_factor);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j <= i; ++j) {
-        if (k(i, j) != 0.0) add(3 * s.angle + i, 3 * s.angle + j, k(i, j));
       }
     }
   }
