@@ -161,9 +161,10 @@ double Distance(const Model& m, int a, int b) {
 // Every example deck and every good deck: no diagnostic at all, every PROB problem built.
 
 const std::vector<std::string> kExampleDecks = {
-    "anchor_last",          "buoy_relaxation",   "mooring_buoy_two_lines", "orcaflex_chain_seabed",
-    "payout_dyn",           "payout_tsss",       "towed_body_approach1",   "towed_body_approach2",
-    "towed_body_approach3", "towed_body_dynamic"};
+    "anchor_last",           "buoy_relaxation",      "mooring_buoy_two_lines",
+    "orcaflex_chain_seabed", "payout_dyn",           "payout_tsss",
+    "spread_moored_ship",    "towed_body_approach1", "towed_body_approach2",
+    "towed_body_approach3",  "towed_body_dynamic"};
 
 TEST(DecksExamples, TheShippedExamplesAreTheExpectedOnes) {
   EXPECT_EQ(DeckNames(kExamples), kExampleDecks);
