@@ -276,6 +276,11 @@ if(SEADYN_BENCHMARKS)
   add_executable(seadyn_bench_mode test/bench/mode_bench.cc)
   target_link_libraries(seadyn_bench_mode PRIVATE seadyn_core benchmark::benchmark)
   target_compile_options(seadyn_bench_mode PRIVATE ${SEADYN_WARNINGS})
+  add_executable(seadyn_bench_surface test/bench/surface_bench.cc)
+  target_link_libraries(seadyn_bench_surface PRIVATE seadyn_core benchmark::benchmark)
+  target_compile_options(seadyn_bench_surface PRIVATE ${SEADYN_WARNINGS})
+  target_compile_definitions(seadyn_bench_surface PRIVATE
+    SEADYN_SOURCE_DIR="${SEADYN_REAL_SOURCE_DIR}")
 endif()
 
 # ---------------------------------------------------------------------------------------------
