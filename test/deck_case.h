@@ -40,7 +40,8 @@ inline std::unique_ptr<DeckCase> LoadDeck(const std::string& text,
     ADD_FAILURE() << "deck errors:\n" << c->diags.FormatAll();
     return c;
   }
-  c->built = model::BuildModel(c->deck.problems[0].definition, &c->diags);
+  c->built = model::BuildModel(c->deck.problems[0].definition, &c->diags,
+                               c->deck.ship_loads.empty() ? nullptr : &c->deck.ship_loads);
   if (!c->built) ADD_FAILURE() << "build failed:\n" << c->diags.FormatAll();
   return c;
 }

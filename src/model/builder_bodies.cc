@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -84,8 +85,61 @@ void Builder::Slaves() {
   }
 }
 
+namespace {
+
+physics::ShipForceTable ForceTable(const deck::ShipLoadTable& t) {
+  physics::ShipForceTable out;
+  out.velocities = t.velocities;
+  out.headings = t.headings;
+  for (const std::vector<deck::ShipLoadCoefficients>& row : t.forces) {
+    std::vector<physics::ShipLocalLoad> loads;
+    for (const deck::ShipLoadCoefficients& c : row) {
+      loads.push_back(physics::ShipLocalLoad{c.end_force, c.side_force, c.moment});
+    }
+    out.loads.push_back(std::move(loads));
+  }
+  return out;
+}
+
+physics::ShipLoadTableData TableData(const deck::ShipLoadData& d) {
+  physics::ShipLoadTableData t;
+  physics::ShipParticulars& p = t.particulars;
+  p.length = d.length;
+  p.end_wind_area = d.end_wind_area;
+  p.side_wind_area = d.side_wind_area;
+  p.waterline_length = d.waterline_length;
+  p.beam = d.beam;
+  p.draft = d.draft;
+  p.displacement = d.displacement;
+  p.propeller_area = d.propeller_area;
+  t.wind_scale = d.wind_scale;
+  t.test_depth = d.test_depth;
+  t.wind = ForceTable(d.wind);
+  t.current = ForceTable(d.current);
+  return t;
+}
+
+physics::ShipParticulars ParticularsOf(const Ship& s) {
+  physics::ShipParticulars p;
+  p.length = s.length;
+  p.end_wind_area = s.end_wind_area;
+  p.side_wind_area = s.side_wind_area;
+  p.waterline_length = s.waterline_length;
+  p.beam = s.beam;
+  p.draft = s.draft;
+  p.displacement = s.displacement;
+  p.propeller_area = s.propeller_area;
+  return p;
+}
+
+}  // namespace
+
 void Builder::Ships() {
   ship_at_.assign(static_cast<std::size_t>(nn_), -1);
+  if (ship_loads_ != nullptr) {
+    for (const deck::ShipLoadData& d : *ship_loads_)
+      model_.ship_load_tables.push_back(TableData(d));
+  }
   for (std::size_t i = 0; i < def_.ship.size(); ++i) {
     const deck::ShipRecord& r = def_.ship[i];
     if (!ShipNode(r)) continue;
@@ -93,6 +147,7 @@ void Builder::Ships() {
     Ship s = ShipOf(r, static_cast<int>(i));
     CheckShipDimensions(r);
     ShipWaterDepth(r, &s);
+    ShipLoadTable(r, &s);
     ship_at_[static_cast<std::size_t>(r.node - 1)] = static_cast<int>(model_.ships.size());
     model_.ships.push_back(s);
   }
@@ -131,6 +186,37 @@ bool Builder::ShipNode(const deck::ShipRecord& r) {
             Plural(nn_, "node", "nodes"));
   }
   return true;
+}
+
+// LSHP n: the n-th ship of the block; −1: the equivalent ship (nearest block coefficient).
+void Builder::ShipLoadTable(const deck::ShipRecord& r, Ship* s) {
+  const int n = static_cast<int>(model_.ship_load_tables.size());
+  if (r.load_source > 0 && r.load_source <= n) {
+    s->load_table = r.load_source - 1;
+  } else if (r.load_source == -1 && n > 0) {
+    std::string why;
+    s->load_table = physics::FindEquivalentShip(model_.ship_load_tables, ParticularsOf(*s), &why);
+    if (s->load_table < 0) Err(r, "SHIP", 2, "LSHP", why);
+  }
+  // The table and its scaling are checked here, before anything runs (the solver evaluates
+  // them; the water's density comes from FLUI record 1).
+  const double g = model_.flags.gravity.acceleration;
+  if (s->load_table < 0 || model_.fluids.empty() || !(g > 0.0)) return;
+  std::optional<double> fh;
+  if (std::isfinite(s->depth_factor)) fh = s->depth_factor;
+  std::string why;
+  const physics::ShipParticulars p = ParticularsOf(*s);
+  physics::ShipParticulars with_depth = p;
+  with_depth.water_depth = s->water_depth;
+  with_depth.propeller_coefficient = s->propeller_coefficient;
+  if (!physics::ShipLoadTableModel::Create(
+          model_.ship_load_tables[static_cast<std::size_t>(s->load_table)], r.ordinal, with_depth,
+          s->scaled ? physics::ShipScaling::kSimilarShip : physics::ShipScaling::kTableShip,
+          physics::ShipTableFactors{s->wind_force_factor, s->current_force_factor, s->length_factor,
+                                    s->velocity_factor},
+          model_.fluids.front().specific_weight / g, fh, &why)) {
+    Err(r, "SHIP", 2, "LSHP", "the ship load data (appendix B) cannot be used: " + why);
+  }
 }
 
 // 10.1 SHIP DATA INPUT ERROR: a ship (or ship scaling) from a load file that does not exist,

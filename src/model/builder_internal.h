@@ -133,6 +133,7 @@ class Builder {
   void CheckShipLoadSource(const deck::ShipRecord& rec, int ship_number);
   void CheckShipDimensions(const deck::ShipRecord& rec);
   /// The water depth of ship `s` (WDEPTH, or ten drafts) and the depth correction's check.
+  void ShipLoadTable(const deck::ShipRecord& r, Ship* s);
   void ShipWaterDepth(const deck::ShipRecord& rec, Ship* s);
   void Slaves();
   void BodyLocations();

@@ -66,7 +66,8 @@ CheckedDeck CheckDeck(std::string_view text, deck::Diagnostics* diags) {
     }
     // Only problems that read cleanly are built: a deck error makes the model meaningless.
     if (!read_ok) continue;
-    out.builds[i] = model::BuildModel(p.definition, diags);
+    out.builds[i] = model::BuildModel(p.definition, diags,
+                                      out.deck.ship_loads.empty() ? nullptr : &out.deck.ship_loads);
     // The SAO records that need only the model are checked before anything runs.
     if (out.builds[i]) {
       deck::SetupErrors errors(diags, nullptr);

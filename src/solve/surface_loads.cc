@@ -111,13 +111,31 @@ bool SurfaceLoads::SetupShip(const model::Model& m, int index, std::vector<std::
   s.rest_height =
       m.flags.gravity.Height(m.nodes[static_cast<std::size_t>(ship.node.index())].position);
   s.rest_angles = m.nodes[static_cast<std::size_t>(ship.node.index() + 1)].position;
-  const bool flows = has_flow();
-  if (flows && ship.load_source != 0) {
-    errors->push_back(name + ": load tables (LSHP = " + std::to_string(ship.load_source) +
-                      ") are not supported yet; LSHP = 0 uses appendix G's built-in loads");
-    return false;
-  }
   const std::size_t before = errors->size();
+  if (has_flow() && ship.load_source != 0) {
+    if (ship.load_table < 0) {
+      errors->push_back(name +
+                        ": its loads are to come from an external ship load file "
+                        "(NSFILE < 0 on the PROB record), which is not supported yet: give the "
+                        "ship load data in the deck's fixed-format block (NSFILE > 0, appendix B)");
+      return false;
+    }
+    const physics::ShipTableFactors factors{ship.wind_force_factor, ship.current_force_factor,
+                                            ship.length_factor, ship.velocity_factor};
+    std::optional<double> fh;
+    if (std::isfinite(ship.depth_factor)) fh = ship.depth_factor;
+    std::string why;
+    s.table = physics::ShipLoadTableModel::Create(
+        m.ship_load_tables[static_cast<std::size_t>(ship.load_table)], s.number, p,
+        ship.scaled ? physics::ShipScaling::kSimilarShip : physics::ShipScaling::kTableShip,
+        factors, Density(m, 0), fh, &why);
+    if (!s.table) {
+      errors->push_back(name + ": " + why);
+      return false;
+    }
+    ships_.push_back(std::move(s));
+    return true;
+  }
   const auto need = [&](bool ok, int word, const char* what, const char* use) {
     if (!ok) {
       errors->push_back(name + ", word " + std::to_string(word) + ": appendix G's " + use +
@@ -189,37 +207,50 @@ double SurfaceLoads::ShipHeading(const Eigen::Vector3d& theta) const {
   return physics::FoldHeading(std::atan2(bow.dot(north_), bow.dot(east_)) / kDegree);
 }
 
-void SurfaceLoads::ShipLoad(const Ship& s, const Eigen::Matrix3d& axes, double current_factor,
-                            double wind_factor, Eigen::Vector3d* f, double* yaw) const {
+bool SurfaceLoads::ShipLoad(const Ship& s, const Eigen::Matrix3d& axes, double current_factor,
+                            double wind_factor, Eigen::Vector3d* f, double* yaw,
+                            std::string* why) const {
   const auto relative = [&](double heading) {
     const Eigen::Vector3d u = Direction(heading);
     return std::atan2(u.dot(axes.col(1)), u.dot(axes.col(0))) / kDegree;
   };
   physics::ShipLocalLoad total;
+  physics::ShipLocalLoad l;
+  const auto add = [&](double factor) {
+    total.aft += factor * l.aft;
+    total.starboard += factor * l.starboard;
+    total.yaw += factor * l.yaw;
+  };
   if (current_.speed != 0.0 && current_factor != 0.0) {
-    const physics::ShipLocalLoad l = physics::BuiltinCurrentLoad(
-        s.particulars, s.current, current_.speed, relative(headings_.current));
-    total.aft += current_factor * l.aft;
-    total.starboard += current_factor * l.starboard;
-    total.yaw += current_factor * l.yaw;
+    const double theta = relative(headings_.current);
+    if (!s.table) {
+      l = physics::BuiltinCurrentLoad(s.particulars, s.current, current_.speed, theta);
+    } else if (!s.table->Current(current_.speed, theta, &l, why)) {
+      return false;
+    }
+    add(current_factor);
   }
   if (wind_.speed != 0.0 && wind_factor != 0.0) {
-    const physics::ShipLocalLoad l = physics::BuiltinWindLoad(
-        s.particulars, wind_.density, wind_.speed, relative(headings_.wind));
-    total.aft += wind_factor * l.aft;
-    total.starboard += wind_factor * l.starboard;
-    total.yaw += wind_factor * l.yaw;
+    const double theta = relative(headings_.wind);
+    if (!s.table) {
+      l = physics::BuiltinWindLoad(s.particulars, wind_.density, wind_.speed, theta);
+    } else if (!s.table->Wind(wind_.speed, theta, &l, why)) {
+      return false;
+    }
+    add(wind_factor);
   }
   *f = total.aft * axes.col(0) + total.starboard * axes.col(1);
   *yaw = total.yaw;
+  return true;
 }
 
-void SurfaceLoads::Loads(const Ship& s, const Eigen::Vector3d& theta, double current_factor,
+bool SurfaceLoads::Loads(const Ship& s, const Eigen::Vector3d& theta, double current_factor,
                          double wind_factor, Eigen::Vector3d* f, Eigen::Vector3d* q) const {
   const Eigen::Matrix3d axes = ShipAxes(theta);
   double yaw = 0.0;
-  ShipLoad(s, axes, current_factor, wind_factor, f, &yaw);
+  if (!ShipLoad(s, axes, current_factor, wind_factor, f, &yaw, nullptr)) return false;
   *q = physics::RotationJacobian(theta).transpose() * (yaw * axes.col(2));
+  return true;
 }
 
 Eigen::Matrix<double, 6, 3> SurfaceLoads::LoadJacobian(int i, double current_factor,
@@ -235,8 +266,11 @@ Eigen::Matrix<double, 6, 3> SurfaceLoads::LoadJacobian(int i, double current_fac
     Eigen::Vector3d b = theta;
     a[j] += kStep;
     b[j] -= kStep;
-    Loads(s, a, current_factor, wind_factor, &fa, &qa);
-    Loads(s, b, current_factor, wind_factor, &fb, &qb);
+    // Beyond a table's last heading the derivative is left out (the residual says why).
+    if (!Loads(s, a, current_factor, wind_factor, &fa, &qa) ||
+        !Loads(s, b, current_factor, wind_factor, &fb, &qb)) {
+      return Eigen::Matrix<double, 6, 3>::Zero();
+    }
     d.col(j).head<3>() = -(fa - fb) / (2.0 * kStep);
     d.col(j).tail<3>() = -(qa - qb) / (2.0 * kStep);
   }
@@ -245,13 +279,15 @@ Eigen::Matrix<double, 6, 3> SurfaceLoads::LoadJacobian(int i, double current_fac
 
 bool SurfaceLoads::Add(double current_factor, double wind_factor, const Eigen::VectorXd& x,
                        const std::vector<bool>& on_surface, Eigen::VectorXd* r,
-                       std::string* /*why*/) const {
+                       std::string* why) const {
   for (const Ship& s : ships_) {
     const Eigen::Vector3d theta = x.segment<3>(3 * s.angle);
     const Eigen::Matrix3d axes = ShipAxes(theta);
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
     double yaw = 0.0;
-    if (has_flow()) ShipLoad(s, axes, current_factor, wind_factor, &f, &yaw);
+    if (has_flow() && !ShipLoad(s, axes, current_factor, wind_factor, &f, &yaw, why)) {
+      return false;
+    }
     Eigen::Vector3d q = physics::RotationJacobian(theta).transpose() * (yaw * axes.col(2));
     // Restoring (SHIP words 19-22) about the start pose, roll and pitch about the horizontal
     // axes at the ship's heading.

@@ -22,7 +22,9 @@
 
 #include "seadyn/deck/diagnostics.h"
 #include "seadyn/deck/reader.h"
+#include "seadyn/deck/record_reader.h"
 #include "seadyn/model/builder.h"
+#include "seadyn/model/subanalysis_builder.h"
 
 namespace seadyn {
 namespace {
@@ -90,8 +92,19 @@ Loaded ReadAndBuild(const std::string& text, const std::string& label) {
       if (d.pos.line == 0 || (d.pos.line >= first && d.pos.line <= last)) clean = false;
     }
     if (clean && !problems[i].is_restart()) {
-      l.builds.push_back(model::BuildModel(problems[i].definition, &l.diags));
+      l.builds.push_back(
+          model::BuildModel(problems[i].definition, &l.diags,
+                            l.deck.ship_loads.empty() ? nullptr : &l.deck.ship_loads));
       l.built.push_back(true);
+      // The SAO records the deck check looks at before anything runs (run::CheckDeck).
+      if (l.builds.back()) {
+        deck::SetupErrors errors(&l.diags, nullptr);
+        for (const deck::Sao& sao : problems[i].saos) {
+          model::CheckSurfaceRecords(l.builds.back()->model, sao,
+                                     std::string(deck::Keyword(sao.type)) + " subanalysis",
+                                     &errors);
+        }
+      }
     } else {
       l.builds.emplace_back();
       l.built.push_back(false);

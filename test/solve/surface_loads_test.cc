@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <sstream>
 #include <string>
@@ -339,6 +340,86 @@ TEST(SurfaceLoadsTest, ABuoyAtTheSurfaceTakesBscdAndBwnd) {
   EXPECT_NEAR(t, drag.norm(), 1e-9 * drag.norm());
   EXPECT_NEAR((d.normalized() - drag.normalized()).norm(), 0.0, 1e-9);
   EXPECT_NEAR(r.state.positions[5], 0.0, 1e-12);  // held at the surface
+}
+
+// A table ship (LSHP 1, words 7-14 omitted: no similarity scaling) at heading 0, held fixed,
+// its wind and current tables given at the flows' speeds (SCALE 1, WDEPTH = TDEPTH): the
+// reactions are minus the tables, interpolated in heading and mirrored about 180 (appendix B
+// note 2), at every 45 degrees of a sweep.
+std::string E10(std::initializer_list<const char*> fields) {
+  std::string line;
+  for (const char* f : fields) {
+    std::string v(f);
+    line += std::string(10 - v.size(), ' ') + v;
+  }
+  return line + "\n";
+}
+
+struct TableRow {
+  double heading, end, side, moment;
+};
+
+Local FromTable(const std::vector<TableRow>& rows, double t) {
+  t = Fold(t);
+  double sign = 1.0;
+  if (t > 180.0) {  // mirrored
+    t = 360.0 - t;
+    sign = -1.0;
+  }
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
+    if (t >= rows[i].heading && t <= rows[i + 1].heading) {
+      const double u = (t - rows[i].heading) / (rows[i + 1].heading - rows[i].heading);
+      Local l;
+      l.aft = rows[i].end + u * (rows[i + 1].end - rows[i].end);
+      l.starboard = sign * (rows[i].side + u * (rows[i + 1].side - rows[i].side));
+      l.yaw = sign * (rows[i].moment + u * (rows[i + 1].moment - rows[i].moment));
+      return l;
+    }
+  }
+  ADD_FAILURE() << "heading " << t << " outside the table";
+  return {};
+}
+
+TEST(SurfaceLoadsTest, ATableShipsReactionsAreMinusItsTables) {
+  const std::vector<TableRow> wind = {{0, 8000, 0, 0}, {90, 1000, 60000, -3e5}, {180, -4000, 0, 0}};
+  const std::vector<TableRow> current = {
+      {0, 30000, 0, 0}, {90, 2000, 150000, 1e6}, {180, -25000, 0, 0}};
+  const std::string block = std::string("(\nTABLE SHIP\nNEWTON    NEWTON    METRE     M/S\n") +
+                            E10({"100", "300", "1000", "95", "16", "6", "6000", "10"}) +
+                            "    1    3" + E10({"1.0", "20"}) + E10({"0", "90", "180"}) +
+                            E10({"8000", "0", "0"}) + E10({"1000", "60000", "-3.E5"}) +
+                            E10({"-4000", "0", "0"}) + "    1    3" + E10({"200", "1.0"}) +
+                            E10({"0", "90", "180"}) + E10({"30000", "0", "0"}) +
+                            E10({"2000", "150000", "1.E6"}) + E10({"-25000", "0", "0"}) + ")\n";
+  const std::string deck = "TABLE SHIP;\n" + block + "PROB\n4,1,-3,,,1,9.81,1\n" + kFluids +
+                           "MATE\n1,0,.05,10,1,1,,0,1e7,1\n"
+                           "NODE\n1,,0,0,0,1,1,1\n2,,0,0,0,1,1,1\n3,,500,0,0,1,1,1\n4,,500,0,-10\n"
+                           "ELEM\n1,3,4,,1\nSHIP\n1,1,W23,200\n"
+                           "LIVE\nSURF,1.0,0,0,1\nWIND,20,0,0,1\nSTEP,1,,45,360\nEND\n";
+  auto c = LoadDeck(deck);
+  ASSERT_TRUE(c->built) << c->diags.FormatAll();
+  ASSERT_EQ(c->model().ship_load_tables.size(), 1U);
+  const StaticResult r = SolveStatic(c->model(), c->sao(0), StaticContext{}, c->state());
+  ASSERT_EQ(r.summary.status, SolveStatus::kConverged) << Join(r.summary.messages);
+  double worst = 0.0;
+  int checked = 0;
+  for (const Frame& f : r.frames) {
+    if (!f.heading || f.load_factor != 1.0) continue;
+    const Global gc = ToGlobal(FromTable(current, Relative(f.heading->current, 0.0)), 0.0);
+    const Global gw = ToGlobal(FromTable(wind, Relative(f.heading->wind, 0.0)), 0.0);
+    const Eigen::Vector3d force = gc.force + gw.force;
+    const double yaw = gc.yaw + gw.yaw;
+    for (const Reaction& re : f.reactions) {
+      if (re.node.number == 1) worst = std::max(worst, (re.force + force).norm() / 2e5);
+      if (re.node.number == 2) {
+        worst = std::max(worst, (re.force + Eigen::Vector3d(0, 0, yaw)).norm() / 1e6);
+      }
+    }
+    ++checked;
+  }
+  std::printf("table ship, %d headings: worst difference from -(tables) %.2e\n", checked, worst);
+  EXPECT_EQ(checked, 9);
+  EXPECT_LT(worst, 1e-12);
 }
 
 }  // namespace

@@ -27,6 +27,7 @@
 #include "seadyn/common/codes.h"
 #include "seadyn/physics/catenary.h"
 #include "seadyn/physics/material_law.h"
+#include "seadyn/physics/ship_load_table.h"
 #include "seadyn/physics/time_function.h"
 #include "seadyn/physics/user_models.h"
 
@@ -299,6 +300,9 @@ struct Ship {
   double beam_flow_centre = std::numeric_limits<double>::quiet_NaN();
   /// SHIP word 25 (extension): f_h of F-10 to F-12; NaN when not given.
   double depth_factor = std::numeric_limits<double>::quiet_NaN();
+  /// LSHP != 0: the ship of Model::ship_load_tables its loads come from (LSHP − 1, or the
+  /// equivalent ship LSHP = −1 found); −1 when the load data are not in this run (NSFILE < 0).
+  int load_table = -1;
   int record_index = 0;
 };
 
@@ -359,8 +363,10 @@ struct Model {
   std::vector<FlowField> flows;                ///< sorted by number
   std::vector<TimeFunction> time_functions;    ///< sorted by number
   std::vector<Ship> ships;                     ///< SHIP input order ("ship number" = index + 1)
-  std::vector<RigidBody> rigid_bodies;         ///< sorted by position node
-  std::vector<StrumString> strum_strings;      ///< STRU input order
+  /// The ship load data of the run's fixed-format block (appendix B, NSFILE > 0).
+  std::vector<physics::ShipLoadTableData> ship_load_tables;
+  std::vector<RigidBody> rigid_bodies;     ///< sorted by position node
+  std::vector<StrumString> strum_strings;  ///< STRU input order
   /// The compiled user models (DRAG, TFNU, CURU data sets); never null after building.
   std::shared_ptr<const physics::UserModels> user_models;
   std::optional<InventoryFactors> inventory;  ///< INVE given (inventory used only then)

@@ -19,11 +19,13 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "seadyn/model/model.h"
 #include "seadyn/model/subanalysis.h"
+#include "seadyn/physics/ship_load_table.h"
 #include "seadyn/physics/ship_loads_builtin.h"
 #include "seadyn/physics/ship_particulars.h"
 #include "seadyn/solve/rigid_bodies.h"
@@ -106,6 +108,7 @@ class SurfaceLoads {
     int angle = 0;
     physics::ShipParticulars particulars;
     physics::BuiltinCurrentData current;
+    std::optional<physics::ShipLoadTableModel> table;       // LSHP != 0: appendixes B and F
     std::array<double, 4> restoring{0, 0, 0, 0};            // finite SHIPK (0 where held)
     double rest_height = 0.0;                               // the position's start height
     Eigen::Vector3d rest_angles = Eigen::Vector3d::Zero();  // the start angles
@@ -118,11 +121,12 @@ class SurfaceLoads {
 
   bool SetupShip(const model::Model& m, int index, std::vector<std::string>* errors);
   /// Ship s's SURF and WIND force and the generalised force J(θ)ᵀ·M of its yaw moment.
-  void Loads(const Ship& s, const Eigen::Vector3d& theta, double current_factor, double wind_factor,
+  bool Loads(const Ship& s, const Eigen::Vector3d& theta, double current_factor, double wind_factor,
              Eigen::Vector3d* f, Eigen::Vector3d* q) const;
   /// The ship's loads in global components: force f and yaw moment about local 3 (`axes`).
-  void ShipLoad(const Ship& s, const Eigen::Matrix3d& axes, double current_factor,
-                double wind_factor, Eigen::Vector3d* f, double* yaw) const;
+  /// False (with `*why`) when a load table cannot give them.
+  bool ShipLoad(const Ship& s, const Eigen::Matrix3d& axes, double current_factor,
+                double wind_factor, Eigen::Vector3d* f, double* yaw, std::string* why) const;
 
   Flow current_;
   Flow wind_;
