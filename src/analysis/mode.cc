@@ -173,9 +173,61 @@ SparseMatrix ReducedStiffness(const SparseMatrix& kt, const solve::DofMap& dofs)
 /// it to the angle node, G_sᵀ·M_s·G_s on the angle node), and each mooring buoy's BMOM about
 /// its centre as Jᵀ·I·J on the angle node (J the rotation vector's left Jacobian; a sphere's
 /// inertia is isotropic). The slaves' G_s are the force model's at the last tangent.
+/// A ship's mass ρ∇ (its displacement, SDSP or the table ship's, in FLUI record 1's water).
+double ShipMass(const model::Model& model, const model::Ship& ship) {
+  double volume = ship.displacement;
+  if (!(volume > 0.0) && ship.load_table >= 0) {
+    volume =
+        model.ship_load_tables[static_cast<std::size_t>(ship.load_table)].particulars.displacement *
+        std::pow(ship.length_factor, 3);
+  }
+  const double g = model.flags.gravity.acceleration;
+  if (model.fluids.empty() || !(g > 0.0)) return 0.0;
+  return volume * model.fluids.front().specific_weight / g;
+}
+
+/// MODE needs a ship's mass and, for each free angle, its moment of inertia: a message naming
+/// what is missing, or empty.
+std::string ShipMassMissing(const model::Model& model, const solve::DofMap& dofs) {
+  static const char* const kAxis[] = {"X", "Y", "Z"};
+  for (const model::RigidBody& rb : model.rigid_bodies) {
+    if (rb.ship_index < 0) continue;
+    const model::Ship& ship = model.ships[static_cast<std::size_t>(rb.ship_index)];
+    const std::string name = "THE SHIP AT NODE " + std::to_string(rb.position_node.number);
+    bool position_free = false;
+    bool angle_free = false;
+    for (int j = 0; j < 3; ++j) {
+      position_free = position_free || dofs.is_free(3 * rb.position_node.index() + j);
+      angle_free = angle_free || dofs.is_free(3 * rb.angle_node.index() + j);
+    }
+    if (position_free && !(ShipMass(model, ship) > 0.0)) {
+      return name +
+             " HAS NO MASS: MODE takes it from its displacement (SHIP word 13, SDSP) in "
+             "the water of FLUI record 1";
+    }
+    for (int j = 0; j < 3 && angle_free; ++j) {
+      if (!dofs.is_free(3 * rb.angle_node.index() + j)) continue;
+      const int axis = model.flags.gravity.axis;
+      // The up component turns it in yaw, the others in roll and pitch.
+      const bool yaw = j == axis;
+      const bool missing =
+          yaw ? !(ship.inertia[2] > 0.0) : !(ship.inertia[0] > 0.0 && ship.inertia[1] > 0.0);
+      if (missing) {
+        return name + " TURNS FREELY ABOUT " + kAxis[j] + " BUT HAS NO MOMENT OF INERTIA: give " +
+               (yaw ? "SHIP word 28 (IZZ, yaw"
+                    : "SHIP words 26 and 27 (IXX and IYY, roll and "
+                      "pitch") +
+               "; F L T^2, doc/extensions.md), or hold that angle (FIX)";
+      }
+    }
+  }
+  return {};
+}
+
 void AddRigidBodyMass(const model::Model& model, const solve::RigidBodies& rigid,
-                      const Eigen::VectorXd& x, const solve::NodalMass& mass,
-                      const solve::DofMap& dofs, std::vector<Eigen::Triplet<double, int>>* t) {
+                      const solve::SurfaceLoads& surface, const Eigen::VectorXd& x,
+                      const solve::NodalMass& mass, const solve::DofMap& dofs,
+                      std::vector<Eigen::Triplet<double, int>>* t) {
   const auto add_block = [&](int row_node, int col_node, const Eigen::Matrix3d& b) {
     for (int r = 0; r < 3; ++r) {
       const int er = dofs.equation(3 * row_node + r);
@@ -195,6 +247,20 @@ void AddRigidBodyMass(const model::Model& model, const solve::RigidBodies& rigid
     add_block(b.angle, b.position, g.transpose() * ms);
     add_block(b.angle, b.angle, g.transpose() * ms * g);
   }
+  // A ship: its mass ρ∇ on its position and its inertia (local axes) on its angles.
+  for (const model::RigidBody& rb : model.rigid_bodies) {
+    if (rb.ship_index < 0) continue;
+    const model::Ship& ship = model.ships[static_cast<std::size_t>(rb.ship_index)];
+    add_block(rb.position_node.index(), rb.position_node.index(),
+              ShipMass(model, ship) * Eigen::Matrix3d::Identity());
+    const Eigen::Vector3d theta = x.segment<3>(3 * rb.angle_node.index());
+    const Eigen::Matrix3d axes = surface.ShipAxes(theta);
+    const Eigen::Matrix3d inertia =
+        axes * Eigen::Vector3d(ship.inertia[0], ship.inertia[1], ship.inertia[2]).asDiagonal() *
+        axes.transpose();
+    const Eigen::Matrix3d j = physics::RotationJacobian(theta);
+    add_block(rb.angle_node.index(), rb.angle_node.index(), j.transpose() * inertia * j);
+  }
   for (const model::RigidBody& rb : model.rigid_bodies) {
     if (rb.body_location_index < 0) continue;
     const model::BodyLocation& bl =
@@ -209,11 +275,12 @@ void AddRigidBodyMass(const model::Model& model, const solve::RigidBodies& rigid
 /// The mass matrix of `kind` on the free components.
 SparseMatrix ReducedMass(const model::Model& model, const solve::NodalMass& mass,
                          const solve::DofMap& dofs, solve::MassMatrixKind kind,
-                         const solve::RigidBodies& rigid, const Eigen::VectorXd& x) {
+                         const solve::RigidBodies& rigid, const solve::SurfaceLoads& surface,
+                         const Eigen::VectorXd& x) {
   const int n = dofs.free_count();
   const bool diagonal_mass = kind == solve::MassMatrixKind::kLumpedDiagonal && rigid.empty();
   std::vector<Eigen::Triplet<double, int>> t;
-  AddRigidBodyMass(model, rigid, x, mass, dofs, &t);
+  AddRigidBodyMass(model, rigid, surface, x, mass, dofs, &t);
   if (kind == solve::MassMatrixKind::kConsistent) {
     for (int col = 0; col < mass.consistent.outerSize(); ++col) {
       const int ec = dofs.equation(col);
@@ -408,8 +475,11 @@ ModeResult SolveModes(const model::Model& model, const model::Subanalysis& sub,
   result.free_count = n;
   if (n == 0) return fail("NO FREE COMPONENTS: EVERY COMPONENT IS CONSTRAINED");
   const SparseMatrix k = ReducedStiffness(kt, dofs);
-  const SparseMatrix m =
-      ReducedMass(model, mass, dofs, context.mass.kind, problem->rigid_bodies(), x);
+  if (const std::string missing = ShipMassMissing(model, dofs); !missing.empty()) {
+    return fail(missing);
+  }
+  const SparseMatrix m = ReducedMass(model, mass, dofs, context.mass.kind, problem->rigid_bodies(),
+                                     problem->surface_loads(), x);
   for (int c : dofs.free_components()) {
     if (!(m.coeff(dofs.equation(c), dofs.equation(c)) > 0.0)) {
       return fail(ComponentName(c) + " IS FREE BUT HAS NO MASS");

@@ -48,7 +48,7 @@ constexpr int kLimiWords = 9;  // 5 of the manual, 6 to 9 our elastic seabed
 constexpr int kLineWords = 10;
 constexpr int kLlocWords = 4;
 constexpr int kNodeWords = 9;
-constexpr int kShipWords = 25;  // 23 of 6.15 and our words 24-25 (doc/extensions.md)
+constexpr int kShipWords = 28;  // 23 of 6.15 and our words 24-28 (doc/extensions.md)
 constexpr int kStruWords = 1 + kMaxStrumElements;
 constexpr int kTensWords = 5;
 constexpr int kTfunWords = 22;
@@ -579,6 +579,9 @@ ShipRecord ParseShip(RawRecord&& rec, int ordinal, Diagnostics* diags) {
     }
     out.depth_factor_given = true;
   }
+  static const char* const kInertia[] = {"IXX", "IYY", "IZZ"};
+  for (int k = 0; k < 3; ++k)
+    out.inertia[static_cast<std::size_t>(k)] = NonNegative(r, 26 + k, kInertia[k]);
   return out;
 }
 

@@ -37,6 +37,7 @@ Ship ShipOf(const deck::ShipRecord& r, int record_index) {
   s.restoring = r.restoring;
   if (r.beam_flow_centre_given) s.beam_flow_centre = r.beam_flow_centre;
   if (r.depth_factor_given) s.depth_factor = r.depth_factor;
+  s.inertia = r.inertia;
   s.record_index = record_index;
   bool dimensions_given = false;
   for (int w = 7; w <= 14; ++w) {

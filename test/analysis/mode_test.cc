@@ -246,6 +246,49 @@ TEST(ModeTest, RigidBodyRotationOnATautLine) {
   }
 }
 
+TEST(ModeTest, AShipOnItsRestoringHeavesRollsAndPitches) {
+  // A ship (displacement 6000 m³ of water 10050 N/m³, g 9.81: mass ρ∇) with SHIPK 2e6 N/m in
+  // heave, 4e8 and 6e8 N·m/rad in roll and pitch, inertias 1e9 and 2e9 kg·m² (SHIP words
+  // 26-27), its surge, sway and yaw held: ω² = K/m in heave and K/I in roll and pitch.
+  const std::string t =
+      "SHIP ON ITS RESTORING;\nPROB\n4,1,-3,,,1,9.81\nFLUI\n0,0,1.19e-6,10050\n"
+      "MATE\n1,0,.05,10,1,1,,0,1e7,1\n"
+      "NODE\n1,,0,0,0,1,1,0\n2,,0,0,0,0,0,1\n3,,500,0,0,1,1,1\n4,,500,0,-10,1,1,1\n"
+      "ELEM\n1,3,4,,1\n"
+      "SHIP\n1,0,1.0,0.002,2.70,0.98,100,300,1000,95,16,6,6000,10,,,,,2e6,4e8,6e8,,50,0.05,,"
+      "1e9,2e9,3e9\nMODE\nEND\n";
+  auto c = Load(t);
+  ASSERT_TRUE(c->built);
+  const ModeResult r = SolveModes(c->model(), c->sao(0), ModeContext{}, c->state());
+  ASSERT_FALSE(r.summary.failed()) << Join(r.summary.messages);
+  ASSERT_EQ(r.modes.size(), 3u);
+  const double mass = 6000.0 * 10050.0 / 9.81;
+  std::vector<double> expected = {std::sqrt(6e8 / 2e9), std::sqrt(2e6 / mass),
+                                  std::sqrt(4e8 / 1e9)};
+  std::sort(expected.begin(), expected.end());
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(r.modes[k].omega / expected[k], 1.0, 1e-12) << k;
+  }
+}
+
+TEST(ModeTest, AShipThatTurnsNeedsItsInertia) {
+  const std::string t =
+      "TURNING SHIP;\nPROB\n4,1,-3,,,1,9.81\nFLUI\n0,0,1.19e-6,10050\n"
+      "MATE\n1,0,.05,10,1,1,,0,1e7,1\n"
+      "NODE\n1,,0,0,0,1,1,0\n2,,0,0,0\n3,,500,0,0,1,1,1\n4,,500,0,-10,1,1,1\n"
+      "ELEM\n1,3,4,,1\n"
+      "SHIP\n1,0,1.0,0.002,2.70,0.98,100,300,1000,95,16,6,6000,10,,,,,2e6,,,,50,0.05\n"
+      "MODE\nEND\n";
+  auto c = Load(t);
+  ASSERT_TRUE(c->built);
+  const ModeResult r = SolveModes(c->model(), c->sao(0), ModeContext{}, c->state());
+  ASSERT_TRUE(r.summary.failed());
+  EXPECT_EQ(Join(r.summary.messages),
+            "MODE subanalysis: THE SHIP AT NODE 1 TURNS FREELY ABOUT Z BUT HAS NO MOMENT OF "
+            "INERTIA: give SHIP word 28 (IZZ, yaw; F L T^2, doc/extensions.md), or hold that "
+            "angle (FIX)\n");
+}
+
 TEST(ModeTest, TautStringTransverseAndAxialFrequencies) {
   const int n = 12;
   const double span = 60.0;

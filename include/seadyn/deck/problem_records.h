@@ -416,6 +416,9 @@ struct ShipRecord {
   /// current loads from a load table (DM-26's Graph 124 is not reproduced).
   double depth_factor = 1.0;
   bool depth_factor_given = false;
+  /// Words 26-28 (our extension): the moments of inertia about the ship's local axes 1, 2, 3
+  /// (roll, pitch, yaw; F L T²) for MODE; 0 when not given.
+  std::array<double, 3> inertia{0.0, 0.0, 0.0};
 };
 
 /// STRU: strum string (section 6.16): ISTRNG then the element list, at most 31 words.
