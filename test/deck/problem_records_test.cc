@@ -823,9 +823,9 @@ TEST_F(ProblemRecordsTest, ShipWaterDepthDefaultsToTenDrafts) {
 }
 
 TEST_F(ProblemRecordsTest, ShipErrors) {
-  Parse(DataSet::kShip, Rec({{1, "20"}, {2, "-2"}, {26, "1"}}));
+  Parse(DataSet::kShip, Rec({{1, "20"}, {2, "-2"}, {29, "1"}}));
   EXPECT_EQ(Messages(),
-            "t.sdn:7:251: error: SHIP record 1, word 26: unexpected '1' (this record has 25 "
+            "t.sdn:7:281: error: SHIP record 1, word 29: unexpected '1' (this record has 28 "
             "words)\n"
             "t.sdn:7:11: error: SHIP record 1, word 2 (LSHP): invalid value -2 (allowed: -1 "
             "search the load file, 0 analytical functions, n > 0 the n-th ship of the load "
