@@ -3,7 +3,7 @@
 //   seadyn check DECK        read and build DECK, print the interpreted input (IPRO echo)
 //   seadyn run DECK --out DIR [--restart-dir OLD] [--csv] [--quiet]
 //                            run DECK's subanalyses, write DIR/results.json and DIR/report.txt
-//   seadyn plot DIR [--out PATH] [--format svg|png] [--what config,tension,history] ...
+//   seadyn plot DIR [--out PATH] [--format svg|png] [--what config,tension,history,sweep] ...
 //                            figures from DIR/results.json
 //   seadyn --help | --version
 //
@@ -55,8 +55,9 @@ constexpr const char* kUsage =
     "                         and plan at one scale), tension (along the cable, by arc\n"
     "                         length; --by-element: by element order) and history (node\n"
     "                         coordinates and element tensions against time or load factor;\n"
-    "                         default the node moving most and the most loaded element);\n"
-    "                         default all three.\n"
+    "                         default the node moving most and the most loaded element) and\n"
+    "                         sweep (a LIVE heading sweep: line tensions at the bodies and\n"
+    "                         the bodies' offsets against the heading); default all four.\n"
     "                         One figure per kind and analysis, to PATH (default DIR/plots/)\n"
     "                         as pP_aA_TYPE_KIND.svg; PATH may name the file when there is\n"
     "                         one figure. --format png needs rsvg-convert (librsvg2-bin).\n"
@@ -280,8 +281,10 @@ int Plot(const std::vector<std::string>& args) {
             options.kinds.push_back(seadyn::run::PlotKind::kTension);
           } else if (k == "history") {
             options.kinds.push_back(seadyn::run::PlotKind::kHistory);
+          } else if (k == "sweep") {
+            options.kinds.push_back(seadyn::run::PlotKind::kSweep);
           } else {
-            return bad("--what: '" + k + "' is not config, tension or history");
+            return bad("--what: '" + k + "' is not config, tension, history or sweep");
           }
         }
       } else if (a == "--nodes" || a == "--elements") {

@@ -39,6 +39,7 @@ constexpr const char* kAxisName[] = {"X", "Y", "Z"};
 struct PNode {
   int id = 0;
   std::array<double, 3> x{};
+  int body = 0;  ///< a slave: its body's position node (results.json "slave_of"); else 0
 };
 
 struct PElement {
@@ -49,6 +50,7 @@ struct PElement {
 
 struct PFrame {
   double time = kNaN;
+  double current = kNaN, wind = kNaN;  ///< a heading sweep's headings (degrees)
   std::vector<PNode> nodes;
   std::vector<PElement> elements;
   std::map<int, std::size_t> node_at;  ///< node id → index into nodes
@@ -101,11 +103,16 @@ std::vector<PProblem> ReadProblems(const Json& root) {
         for (const Json& f : a["frames"]) {
           PFrame pf;
           pf.time = Num(f.at("time"));
+          if (f.contains("heading")) {
+            pf.current = Num(f["heading"].at("current"));
+            pf.wind = Num(f["heading"].at("wind"));
+          }
           for (const Json& n : f.at("nodes")) {
             if (n.value("angles", false)) continue;  // a rigid body's angles: not a point
             PNode pn;
             pn.id = n.at("id").get<int>();
             for (std::size_t k = 0; k < 3; ++k) pn.x[k] = Num(n.at("x").at(k));
+            pn.body = n.value("slave_of", 0);
             pf.node_at[pn.id] = pf.nodes.size();
             pf.nodes.push_back(pn);
           }
@@ -615,6 +622,104 @@ Figure HistoryFigure(const PProblem& p, const PAnalysis& a, const std::vector<in
   return fig;
 }
 
+// ---- heading sweep ------------------------------------------------------------------------------
+
+/// A LIVE with a heading sweep: the tension of every element at a body (the lines at their
+/// fairleads) and each body's horizontal offset from the first frame, against the heading (the
+/// current's when it turns, else the wind's), over the frames at load factor 1.
+std::optional<Figure> SweepFigure(const PProblem& p, const PAnalysis& a, const PlotOptions& o) {
+  std::vector<const PFrame*> frames;
+  for (const PFrame& f : a.frames) {
+    if (std::isfinite(f.current) && f.time == 1.0) frames.push_back(&f);
+  }
+  if (frames.size() < 2 || p.gravity_axis < 0) return std::nullopt;
+  const bool current_turns = frames.front()->current != frames.back()->current;
+  std::vector<double> h;
+  for (const PFrame* f : frames) h.push_back(current_turns ? f->current : f->wind);
+  const PFrame& first = a.frames.front();
+  std::vector<int> bodies, lines;
+  for (const PNode& n : first.nodes) {
+    if (n.body != 0 && std::find(bodies.begin(), bodies.end(), n.body) == bodies.end()) {
+      bodies.push_back(n.body);
+    }
+  }
+  for (const PElement& e : first.elements) {
+    const auto at_body = [&](int id) {
+      auto it = first.node_at.find(id);
+      return it != first.node_at.end() && first.nodes[it->second].body != 0;
+    };
+    if (at_body(e.n1) || at_body(e.n2)) lines.push_back(e.id);
+  }
+  if (bodies.empty()) return std::nullopt;
+  struct Series {
+    std::string label;
+    std::vector<double> y;
+  };
+  std::vector<Series> tensions, offsets;
+  for (int id : lines) {
+    Series s{"element " + std::to_string(id), {}};
+    for (const PFrame* f : frames) {
+      double v = kNaN;
+      for (const PElement& e : f->elements) {
+        if (e.id == id) v = e.tension;
+      }
+      s.y.push_back(v);
+    }
+    tensions.push_back(std::move(s));
+  }
+  const int h0 = p.gravity_axis == 0 ? 1 : 0;
+  const int h1 = 3 - p.gravity_axis - h0;
+  for (int body : bodies) {
+    for (int c : {h0, h1}) {
+      Series s{"body " + std::to_string(body) + " " + kAxisName[c], {}};
+      const auto at = [&](const PFrame& f) {
+        auto it = f.node_at.find(body);
+        return it == f.node_at.end() ? kNaN : f.nodes[it->second].x[static_cast<std::size_t>(c)];
+      };
+      for (const PFrame* f : frames) s.y.push_back(at(*f) - at(first));
+      offsets.push_back(std::move(s));
+    }
+  }
+  std::vector<std::pair<const std::vector<Series>*, std::string>> panels;
+  if (!tensions.empty()) panels.push_back({&tensions, "line tension at the body"});
+  panels.push_back({&offsets, "body offset from the start"});
+  constexpr double kPanelH = 300;
+  const double width = o.width;
+  const double height = kTitleH + panels.size() * kPanelH + (panels.size() - 1) * kGap + kBottom;
+  Figure fig;
+  fig.name = FigureName(p, a, "sweep");
+  fig.title = p.title + ": " + Heading(p, a, "heading sweep");
+  Svg svg(width, height);
+  DrawTitle(&svg, width, p, Heading(p, a, "heading sweep"));
+  std::size_t color = 0;
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    Panel panel;
+    panel.px = kLeft;
+    panel.pw = width - kLeft - kRight;
+    panel.py = kTitleH + static_cast<double>(k) * (kPanelH + kGap);
+    panel.ph = kPanelH;
+    Range(h, &panel.x0, &panel.x1);
+    std::vector<double> all;
+    for (const Series& s : *panels[k].first) all.insert(all.end(), s.y.begin(), s.y.end());
+    Range(all, &panel.y0, &panel.y1);
+    DrawAxes(&svg, panel, current_turns ? "current heading (degrees)" : "wind heading (degrees)",
+             panels[k].second);
+    std::vector<LegendEntry> legend;
+    for (const Series& s : *panels[k].first) {
+      const std::string c = SeriesColor(color++);
+      legend.push_back({s.label, c});
+      std::vector<std::pair<double, double>> pts;
+      for (std::size_t i = 0; i < h.size(); ++i) {
+        if (std::isfinite(s.y[i])) pts.emplace_back(panel.X(h[i]), panel.Y(s.y[i]));
+      }
+      svg.Polyline(pts, c, 1.8, "class=\"sweep\" data-series=\"" + Escape(s.label) + "\"");
+    }
+    DrawLegend(&svg, panel, "", legend);
+  }
+  fig.svg = svg.Finish(fig.title);
+  return fig;
+}
+
 bool HasNode(const PAnalysis& a, int id) {
   for (const PFrame& f : a.frames) {
     if (f.node_at.count(id)) return true;
@@ -691,7 +796,9 @@ std::optional<std::vector<Figure>> PlotResults(const std::string& results_json,
     return std::nullopt;
   }
   std::vector<PlotKind> kinds = options.kinds;
-  if (kinds.empty()) kinds = {PlotKind::kConfig, PlotKind::kTension, PlotKind::kHistory};
+  if (kinds.empty()) {
+    kinds = {PlotKind::kConfig, PlotKind::kTension, PlotKind::kHistory, PlotKind::kSweep};
+  }
   std::vector<int> nodes = options.nodes, elements = options.elements,
                    components = options.components;
   if (components.empty()) components = {0, 1, 2};
@@ -741,6 +848,11 @@ std::optional<std::vector<Figure>> PlotResults(const std::string& results_json,
           case PlotKind::kHistory:
             if (a.frames.size() >= 2 && (!hn.empty() || !he.empty())) {
               figures.push_back(HistoryFigure(p, a, hn, he, components, options));
+            }
+            break;
+          case PlotKind::kSweep:
+            if (std::optional<Figure> f = SweepFigure(p, a, options)) {
+              figures.push_back(std::move(*f));
             }
             break;
         }

@@ -102,6 +102,9 @@ Json FrameJson(const model::Model& m, const Frame& f) {
     if (m.nodes[static_cast<std::size_t>(i)].role == model::NodeRole::kBodyAngle) {
       n["angles"] = true;
     }
+    // A slave: the position node of the body it is attached to.
+    const model::NodeId master = m.nodes[static_cast<std::size_t>(i)].master;
+    if (master.valid()) n["slave_of"] = master.number;
     nodes.push_back(std::move(n));
   }
   frame["nodes"] = std::move(nodes);

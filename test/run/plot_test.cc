@@ -178,6 +178,38 @@ TEST(PlotTest, ARigidBodysAnglesAreNoPoint) {
   EXPECT_NE(svg.find("elevation (X-Y)"), std::string::npos);  // Z's extent still 10
 }
 
+TEST(PlotTest, AHeadingSweepIsDrawnAgainstTheHeading) {
+  // A LIVE whose frames carry headings: the tension of the element at the body's slave (node 2,
+  // "slave_of": 1) and the body's horizontal offsets against the current's heading.
+  std::string frames;
+  const double tension[] = {100.0, 200.0, 150.0};
+  for (int k = 0; k < 3; ++k) {
+    const std::string h = std::to_string(90 * k);
+    frames += std::string(k ? ", " : "") + "{\"time\": 1, \"heading\": {\"current\": " + h +
+              ", \"wind\": 0}, \"nodes\": [{\"id\": 1, \"x\": [" + std::to_string(0.5 * k) +
+              ", 0, 0], \"v\": [0, 0, 0]}, {\"id\": 2, \"x\": [10, 0, 0], \"v\": [0, 0, 0], "
+              "\"slave_of\": 1}, {\"id\": 3, \"x\": [50, 0, -20], \"v\": [0, 0, 0]}], "
+              "\"elements\": [{\"id\": 1, \"n1\": 3, \"n2\": 2, \"tension\": " +
+              std::to_string(tension[k]) + ", \"length\": 44, \"active\": true}]}";
+  }
+  const std::string results =
+      "{\"title\": \"SWEEP\", \"problems\": [{\"title\": \"SWEEP\", \"gravity\": [0, 0, -1], "
+      "\"analyses\": [{\"type\": \"LIVE\", \"method\": \"MNR\", \"status\": \"converged\", "
+      "\"frames\": [" +
+      frames + "]}]}]}";
+  std::string why;
+  PlotOptions o;
+  o.kinds = {PlotKind::kSweep};
+  const auto figs = PlotResults(results, o, &why);
+  ASSERT_TRUE(figs) << why;
+  ASSERT_EQ(figs->size(), 1u);
+  const std::string& svg = figs->front().svg;
+  EXPECT_NE(svg.find("current heading (degrees)"), std::string::npos);
+  EXPECT_EQ(Count(svg, "class=\"sweep\""), 3);  // element 1, body 1 X and Y
+  EXPECT_NE(svg.find("data-series=\"element 1\""), std::string::npos);
+  EXPECT_NE(svg.find("data-series=\"body 1 X\""), std::string::npos);
+}
+
 TEST(PlotTest, GravityAlongPlusYPutsLargerYLower) {
   std::string why;
   PlotOptions o;

@@ -34,7 +34,7 @@
 
 namespace seadyn::run {
 
-enum class PlotKind { kConfig, kTension, kHistory };
+enum class PlotKind { kConfig, kTension, kHistory, kSweep };
 
 /// The abscissa of the tension figure.
 enum class TensionAbscissa { kArcLength, kElementOrder };
