@@ -120,19 +120,6 @@ physics::ShipLoadTableData TableData(const deck::ShipLoadData& d) {
   return t;
 }
 
-physics::ShipParticulars ParticularsOf(const Ship& s) {
-  physics::ShipParticulars p;
-  p.length = s.length;
-  p.end_wind_area = s.end_wind_area;
-  p.side_wind_area = s.side_wind_area;
-  p.waterline_length = s.waterline_length;
-  p.beam = s.beam;
-  p.draft = s.draft;
-  p.displacement = s.displacement;
-  p.propeller_area = s.propeller_area;
-  return p;
-}
-
 }  // namespace
 
 void Builder::Ships() {
@@ -196,7 +183,7 @@ void Builder::ShipLoadTable(const deck::ShipRecord& r, Ship* s) {
     s->load_table = r.load_source - 1;
   } else if (r.load_source == -1 && n > 0) {
     std::string why;
-    s->load_table = physics::FindEquivalentShip(model_.ship_load_tables, ParticularsOf(*s), &why);
+    s->load_table = physics::FindEquivalentShip(model_.ship_load_tables, s->particulars(), &why);
     if (s->load_table < 0) Err(r, "SHIP", 2, "LSHP", why);
   }
   // The table and its scaling are checked here, before anything runs (the solver evaluates
@@ -206,12 +193,9 @@ void Builder::ShipLoadTable(const deck::ShipRecord& r, Ship* s) {
   std::optional<double> fh;
   if (std::isfinite(s->depth_factor)) fh = s->depth_factor;
   std::string why;
-  const physics::ShipParticulars p = ParticularsOf(*s);
-  physics::ShipParticulars with_depth = p;
-  with_depth.water_depth = s->water_depth;
-  with_depth.propeller_coefficient = s->propeller_coefficient;
   if (!physics::ShipLoadTableModel::Create(
-          model_.ship_load_tables[static_cast<std::size_t>(s->load_table)], r.ordinal, with_depth,
+          model_.ship_load_tables[static_cast<std::size_t>(s->load_table)], r.ordinal,
+          s->particulars(),
           s->scaled ? physics::ShipScaling::kSimilarShip : physics::ShipScaling::kTableShip,
           physics::ShipTableFactors{s->wind_force_factor, s->current_force_factor, s->length_factor,
                                     s->velocity_factor},

@@ -31,6 +31,24 @@ int Model::FindLimit(int number) const { return FindByNumber(limits, number); }
 int Model::FindFlow(int number) const { return FindByNumber(flows, number); }
 int Model::FindTimeFunction(int number) const { return FindByNumber(time_functions, number); }
 
+physics::ShipParticulars Ship::particulars() const {
+  physics::ShipParticulars p;
+  p.length = length;
+  p.end_wind_area = end_wind_area;
+  p.side_wind_area = side_wind_area;
+  p.waterline_length = waterline_length;
+  p.beam = beam;
+  p.draft = draft;
+  p.displacement = displacement;
+  p.propeller_area = propeller_area;
+  p.propeller_coefficient = propeller_coefficient;
+  p.resistance_coefficient = resistance_coefficient;
+  p.wetted_surface_coefficient = wetted_surface_coefficient;
+  p.midship_coefficient = midship_coefficient;
+  p.water_depth = water_depth;
+  return p;
+}
+
 int Model::FindShip(NodeId node) const {
   for (std::size_t i = 0; i < ships.size(); ++i) {
     if (ships[i].node == node) return static_cast<int>(i);

@@ -538,15 +538,64 @@ Figure TensionFigure(const PProblem& p, const PAnalysis& a, const PlotOptions& o
   return fig;
 }
 
+// ---- series against x (history, sweep) ----------------------------------------------------------
+
+struct Series {
+  std::string label;
+  std::vector<double> y;
+};
+
+/// Stacked panels, each a set of series against `x` (a polyline each, broken where a value is
+/// not finite; `css` its class), with axes and a legend.
+std::string DrawPanels(
+    const PProblem& p, const std::string& heading, double width, const std::vector<double>& x,
+    const std::string& xlabel,
+    const std::vector<std::pair<const std::vector<Series>*, std::string>>& panels,
+    const std::string& title, const char* css) {
+  constexpr double kPanelH = 300;
+  const double height = kTitleH + panels.size() * kPanelH + (panels.size() - 1) * kGap + kBottom;
+  Svg svg(width, height);
+  DrawTitle(&svg, width, p, heading);
+  std::size_t color = 0;
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    Panel panel;
+    panel.px = kLeft;
+    panel.pw = width - kLeft - kRight;
+    panel.py = kTitleH + static_cast<double>(k) * (kPanelH + kGap);
+    panel.ph = kPanelH;
+    Range(x, &panel.x0, &panel.x1);
+    std::vector<double> all;
+    for (const Series& s : *panels[k].first) all.insert(all.end(), s.y.begin(), s.y.end());
+    Range(all, &panel.y0, &panel.y1);
+    DrawAxes(&svg, panel, xlabel, panels[k].second);
+    std::vector<LegendEntry> legend;
+    for (const Series& s : *panels[k].first) {
+      const std::string c = SeriesColor(color++);
+      legend.push_back({s.label, c});
+      std::vector<std::pair<double, double>> pts;
+      const std::string attr =
+          std::string("class=\"") + css + "\" data-series=\"" + Escape(s.label) + "\"";
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        if (!std::isfinite(x[i]) || !std::isfinite(s.y[i])) {
+          svg.Polyline(pts, c, 1.8, attr);
+          pts.clear();
+          continue;
+        }
+        pts.emplace_back(panel.X(x[i]), panel.Y(s.y[i]));
+      }
+      if (pts.size() == 1) svg.Circle(pts[0].first, pts[0].second, 2.5, c, "class=\"point\"");
+      svg.Polyline(pts, c, 1.8, attr);
+    }
+    DrawLegend(&svg, panel, "", legend);
+  }
+  return svg.Finish(title);
+}
+
 // ---- history ------------------------------------------------------------------------------------
 
 Figure HistoryFigure(const PProblem& p, const PAnalysis& a, const std::vector<int>& nodes,
                      const std::vector<int>& elements, const std::vector<int>& components,
                      const PlotOptions& o) {
-  struct Series {
-    std::string label;
-    std::vector<double> y;
-  };
   std::vector<double> t;
   for (const PFrame& f : a.frames) t.push_back(f.time);
   std::vector<Series> coords, tensions;
@@ -574,51 +623,15 @@ Figure HistoryFigure(const PProblem& p, const PAnalysis& a, const std::vector<in
     }
     tensions.push_back(std::move(s));
   }
-  const double width = o.width;
   std::vector<std::pair<const std::vector<Series>*, std::string>> panels;
   if (!coords.empty()) panels.push_back({&coords, "node coordinate"});
   if (!tensions.empty()) panels.push_back({&tensions, "element tension"});
-  constexpr double kPanelH = 300;
-  const double height = kTitleH + panels.size() * kPanelH + (panels.size() - 1) * kGap + kBottom;
-  const std::string xlabel = a.time_domain() ? "time" : "load factor";
   Figure fig;
   fig.name = FigureName(p, a, "history");
   fig.title = p.title + ": " + Heading(p, a, "time histories");
-  Svg svg(width, height);
-  DrawTitle(&svg, width, p,
-            Heading(p, a, a.time_domain() ? "time histories" : "histories over the load factor"));
-  std::size_t color = 0;
-  for (std::size_t k = 0; k < panels.size(); ++k) {
-    Panel panel;
-    panel.px = kLeft;
-    panel.pw = width - kLeft - kRight;
-    panel.py = kTitleH + static_cast<double>(k) * (kPanelH + kGap);
-    panel.ph = kPanelH;
-    Range(t, &panel.x0, &panel.x1);
-    std::vector<double> all;
-    for (const Series& s : *panels[k].first) all.insert(all.end(), s.y.begin(), s.y.end());
-    Range(all, &panel.y0, &panel.y1);
-    DrawAxes(&svg, panel, xlabel, panels[k].second);
-    std::vector<LegendEntry> legend;
-    for (const Series& s : *panels[k].first) {
-      const std::string c = SeriesColor(color++);
-      legend.push_back({s.label, c});
-      std::vector<std::pair<double, double>> pts;
-      const std::string attr = "class=\"history\" data-series=\"" + Escape(s.label) + "\"";
-      for (std::size_t i = 0; i < t.size(); ++i) {
-        if (!std::isfinite(t[i]) || !std::isfinite(s.y[i])) {
-          svg.Polyline(pts, c, 1.8, attr);
-          pts.clear();
-          continue;
-        }
-        pts.emplace_back(panel.X(t[i]), panel.Y(s.y[i]));
-      }
-      if (pts.size() == 1) svg.Circle(pts[0].first, pts[0].second, 2.5, c, "class=\"point\"");
-      svg.Polyline(pts, c, 1.8, attr);
-    }
-    DrawLegend(&svg, panel, "", legend);
-  }
-  fig.svg = svg.Finish(fig.title);
+  fig.svg = DrawPanels(
+      p, Heading(p, a, a.time_domain() ? "time histories" : "histories over the load factor"),
+      o.width, t, a.time_domain() ? "time" : "load factor", panels, fig.title, "history");
   return fig;
 }
 
@@ -651,10 +664,6 @@ std::optional<Figure> SweepFigure(const PProblem& p, const PAnalysis& a, const P
     if (at_body(e.n1) || at_body(e.n2)) lines.push_back(e.id);
   }
   if (bodies.empty()) return std::nullopt;
-  struct Series {
-    std::string label;
-    std::vector<double> y;
-  };
   std::vector<Series> tensions, offsets;
   for (int id : lines) {
     Series s{"element " + std::to_string(id), {}};
@@ -683,40 +692,12 @@ std::optional<Figure> SweepFigure(const PProblem& p, const PAnalysis& a, const P
   std::vector<std::pair<const std::vector<Series>*, std::string>> panels;
   if (!tensions.empty()) panels.push_back({&tensions, "line tension at the body"});
   panels.push_back({&offsets, "body offset from the start"});
-  constexpr double kPanelH = 300;
-  const double width = o.width;
-  const double height = kTitleH + panels.size() * kPanelH + (panels.size() - 1) * kGap + kBottom;
   Figure fig;
   fig.name = FigureName(p, a, "sweep");
   fig.title = p.title + ": " + Heading(p, a, "heading sweep");
-  Svg svg(width, height);
-  DrawTitle(&svg, width, p, Heading(p, a, "heading sweep"));
-  std::size_t color = 0;
-  for (std::size_t k = 0; k < panels.size(); ++k) {
-    Panel panel;
-    panel.px = kLeft;
-    panel.pw = width - kLeft - kRight;
-    panel.py = kTitleH + static_cast<double>(k) * (kPanelH + kGap);
-    panel.ph = kPanelH;
-    Range(h, &panel.x0, &panel.x1);
-    std::vector<double> all;
-    for (const Series& s : *panels[k].first) all.insert(all.end(), s.y.begin(), s.y.end());
-    Range(all, &panel.y0, &panel.y1);
-    DrawAxes(&svg, panel, current_turns ? "current heading (degrees)" : "wind heading (degrees)",
-             panels[k].second);
-    std::vector<LegendEntry> legend;
-    for (const Series& s : *panels[k].first) {
-      const std::string c = SeriesColor(color++);
-      legend.push_back({s.label, c});
-      std::vector<std::pair<double, double>> pts;
-      for (std::size_t i = 0; i < h.size(); ++i) {
-        if (std::isfinite(s.y[i])) pts.emplace_back(panel.X(h[i]), panel.Y(s.y[i]));
-      }
-      svg.Polyline(pts, c, 1.8, "class=\"sweep\" data-series=\"" + Escape(s.label) + "\"");
-    }
-    DrawLegend(&svg, panel, "", legend);
-  }
-  fig.svg = svg.Finish(fig.title);
+  fig.svg = DrawPanels(p, Heading(p, a, "heading sweep"), o.width, h,
+                       current_turns ? "current heading (degrees)" : "wind heading (degrees)",
+                       panels, fig.title, "sweep");
   return fig;
 }
 

@@ -86,20 +86,8 @@ bool SurfaceLoads::SetupShip(const model::Model& m, int index, std::vector<std::
                            std::to_string(ship.node.number) + ")";
   Ship s;
   s.number = index + 1;
-  physics::ShipParticulars& p = s.particulars;
-  p.length = ship.length;
-  p.end_wind_area = ship.end_wind_area;
-  p.side_wind_area = ship.side_wind_area;
-  p.waterline_length = ship.waterline_length;
-  p.beam = ship.beam;
-  p.draft = ship.draft;
-  p.displacement = ship.displacement;
-  p.propeller_area = ship.propeller_area;
-  p.propeller_coefficient = ship.propeller_coefficient;
-  p.resistance_coefficient = ship.resistance_coefficient;
-  p.wetted_surface_coefficient = ship.wetted_surface_coefficient;
-  p.midship_coefficient = ship.midship_coefficient;
-  p.water_depth = ship.water_depth;
+  s.particulars = ship.particulars();
+  const physics::ShipParticulars& p = s.particulars;
   for (int k = 0; k < 3; ++k) {
     s.restoring[static_cast<std::size_t>(k)] =
         ship.restoring[static_cast<std::size_t>(k)] >= RigidBodies::kHeldRestoring

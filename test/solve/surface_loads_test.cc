@@ -14,6 +14,7 @@
 #include <functional>
 #include <initializer_list>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -30,6 +31,17 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
 std::string Join(const std::vector<std::string>& v) { return test_support::JoinLines(v); }
+
+/// SAO `i` of `c` solved from `start`; a test failure (and nullopt) unless it converged.
+std::optional<StaticResult> Converged(const test_support::DeckCase& c, int i,
+                                      const model::State& start) {
+  StaticResult r = SolveStatic(c.model(), c.sao(i), StaticContext{}, start);
+  if (r.summary.status != SolveStatus::kConverged) {
+    ADD_FAILURE() << Join(r.summary.messages);
+    return std::nullopt;
+  }
+  return r;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Appendix G as printed, with the readings of doc/readings.md, in the ship's local axes.
@@ -146,13 +158,13 @@ TEST(SurfaceLoadsTest, AHeldShipsReactionsAreMinusAppendixG) {
       "LIVE\nSURF,1.5,0,0,1\nWIND,25,40,0,1\nSTEP,1,,15,360\nOUTP,,15\nEND\n";
   auto c = LoadDeck(deck);
   ASSERT_TRUE(c->built) << c->diags.FormatAll();
-  const StaticResult r = SolveStatic(c->model(), c->sao(0), StaticContext{}, c->state());
-  ASSERT_EQ(r.summary.status, SolveStatus::kConverged) << Join(r.summary.messages);
-  ASSERT_EQ(r.frames.size(), 26U);  // the start, λ = 1, then 24 headings (the last the end)
+  const std::optional<StaticResult> r = Converged(*c, 0, c->state());
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->frames.size(), 26U);  // the start, λ = 1, then 24 headings (the last the end)
   const TestShip s;
   double worst = 0.0;
   int checked = 0;
-  for (const Frame& f : r.frames) {
+  for (const Frame& f : r->frames) {
     ASSERT_TRUE(f.heading.has_value());
     if (f.load_factor != 1.0) continue;
     const double current = f.heading->current, wind = f.heading->wind;
@@ -195,9 +207,9 @@ TEST(SurfaceLoadsTest, AShipOnOneLineWeathervanesWhereItsYawMomentVanishes) {
       "LIVE\nWIND,20,0\nSOLU,,,1e-12,1e-12\nEND\n";
   auto c = LoadDeck(deck);
   ASSERT_TRUE(c->built) << c->diags.FormatAll();
-  const StaticResult r = SolveStatic(c->model(), c->sao(0), StaticContext{}, c->state());
-  ASSERT_EQ(r.summary.status, SolveStatus::kConverged) << Join(r.summary.messages);
-  const Eigen::VectorXd& x = r.state.positions;
+  const std::optional<StaticResult> r = Converged(*c, 0, c->state());
+  ASSERT_TRUE(r);
+  const Eigen::VectorXd& x = r->state.positions;
   const double psi = x[3 * 4 + 2] / kDeg;  // the rotation about +Z: the ship's heading
   // Independent: g(ψ) = M(ψ) + ((r_f(ψ) × (−F(ψ)))·z, r_f = 45 bow + 3 starboard.
   const TestShip s;
@@ -229,9 +241,9 @@ TEST(SurfaceLoadsTest, AShipOnOneLineWeathervanesWhereItsYawMomentVanishes) {
   std::printf(
       "weathervane: heading %.9f (root-find %.9f), tension %.6f (%.6f) N, centre "
       "(%.6f, %.6f) (%.6f, %.6f)\n",
-      psi, psi_ref, r.state.tensions[0], tension, x[9], x[10], centre.x(), centre.y());
+      psi, psi_ref, r->state.tensions[0], tension, x[9], x[10], centre.x(), centre.y());
   EXPECT_NEAR(psi, psi_ref, 1e-6);
-  EXPECT_NEAR(r.state.tensions[0] / tension, 1.0, 1e-6);
+  EXPECT_NEAR(r->state.tensions[0] / tension, 1.0, 1e-6);
   EXPECT_NEAR((x.segment<3>(9) - centre).norm(), 0.0, 1e-6 * length);
   EXPECT_GT(std::abs(psi - 180.0), 0.1);  // the offset fairlead turns it off the wind
 }
@@ -250,15 +262,15 @@ TEST(SurfaceLoadsTest, TheSpreadMooringsSweepIsMirrorSymmetric) {
   deck.insert(live + 5, "SOLU,,,1e-11,1e-11\n");
   auto c = LoadDeck(deck);
   ASSERT_TRUE(c->built) << c->diags.FormatAll();
-  const StaticResult dead = SolveStatic(c->model(), c->sao(0), StaticContext{}, c->state());
-  ASSERT_EQ(dead.summary.status, SolveStatus::kConverged) << Join(dead.summary.messages);
-  const StaticResult r = SolveStatic(c->model(), c->sao(1), StaticContext{}, dead.state);
-  ASSERT_EQ(r.summary.status, SolveStatus::kConverged) << Join(r.summary.messages);
-  ASSERT_EQ(r.heading_iterations.size(), 36U);
+  const std::optional<StaticResult> dead = Converged(*c, 0, c->state());
+  ASSERT_TRUE(dead);
+  const std::optional<StaticResult> r = Converged(*c, 1, dead->state);
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->heading_iterations.size(), 36U);
   int most = 0;
-  for (int n : r.heading_iterations) most = std::max(most, n);
+  for (int n : r->heading_iterations) most = std::max(most, n);
   std::map<int, const Frame*> at;
-  for (const Frame& f : r.frames) {
+  for (const Frame& f : r->frames) {
     if (f.heading && f.load_factor == 1.0) {
       at[static_cast<int>(std::lround(Fold(f.heading->current)))] = &f;
     }
@@ -291,18 +303,17 @@ TEST(SurfaceLoadsTest, TheSpreadMooringsSweepIsMirrorSymmetric) {
   }
   auto cold_case = LoadDeck(cold_deck);
   ASSERT_TRUE(cold_case->built);
-  const StaticResult cold =
-      SolveStatic(cold_case->model(), cold_case->sao(1), StaticContext{}, dead.state);
-  ASSERT_EQ(cold.summary.status, SolveStatus::kConverged) << Join(cold.summary.messages);
+  const std::optional<StaticResult> cold = Converged(*cold_case, 1, dead->state);
+  ASSERT_TRUE(cold);
   double mean = 0.0;
-  for (int n : r.heading_iterations) mean += n;
-  mean /= static_cast<double>(r.heading_iterations.size());
+  for (int n : r->heading_iterations) mean += n;
+  mean /= static_cast<double>(r->heading_iterations.size());
   std::printf(
       "spread mooring: mirrored tensions agree to %.2e; %d headings, %.1f MNR "
       "iterations each on average (at most %d); one heading from the DEAD state: %d\n",
-      worst, static_cast<int>(r.heading_iterations.size()), mean, most, cold.summary.iterations);
+      worst, static_cast<int>(r->heading_iterations.size()), mean, most, cold->summary.iterations);
   EXPECT_LT(worst, 1e-9);
-  EXPECT_LT(mean, 0.5 * cold.summary.iterations);
+  EXPECT_LT(mean, 0.5 * cold->summary.iterations);
 }
 
 TEST(SurfaceLoadsTest, RestoringCoefficientsGiveLinearHeaveAndRoll) {
@@ -316,10 +327,10 @@ TEST(SurfaceLoadsTest, RestoringCoefficientsGiveLinearHeaveAndRoll) {
       "LIVE\nLOAD,1,0,0,-1e5,1\nLOAD,1,2e6,0,0,2\nSOLU,,,1e-12,1e-12\nEND\n";
   auto c = LoadDeck(deck);
   ASSERT_TRUE(c->built) << c->diags.FormatAll();
-  const StaticResult r = SolveStatic(c->model(), c->sao(0), StaticContext{}, c->state());
-  ASSERT_EQ(r.summary.status, SolveStatus::kConverged) << Join(r.summary.messages);
-  EXPECT_NEAR(r.state.positions[2], -1e5 / 2e6, 1e-12);
-  EXPECT_NEAR(r.state.positions[3], 2e6 / 4e8, 1e-12);
+  const std::optional<StaticResult> r = Converged(*c, 0, c->state());
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->state.positions[2], -1e5 / 2e6, 1e-12);
+  EXPECT_NEAR(r->state.positions[3], 2e6 / 4e8, 1e-12);
 }
 
 TEST(SurfaceLoadsTest, ABuoyAtTheSurfaceTakesBscdAndBwnd) {
@@ -332,14 +343,14 @@ TEST(SurfaceLoadsTest, ABuoyAtTheSurfaceTakesBscdAndBwnd) {
                            "LIVE\nSURF,1,0\nWIND,10,90\nSOLU,,,1e-12,1e-12\nEND\n";
   auto c = LoadDeck(deck);
   ASSERT_TRUE(c->built) << c->diags.FormatAll();
-  const StaticResult r = SolveStatic(c->model(), c->sao(0), StaticContext{}, c->state());
-  ASSERT_EQ(r.summary.status, SolveStatus::kConverged) << Join(r.summary.messages);
+  const std::optional<StaticResult> r = Converged(*c, 0, c->state());
+  ASSERT_TRUE(r);
   const Eigen::Vector3d drag(0.5 * kRhoWater * 2.0 * 1.0, 0.5 * kRhoAir * 3.0 * 100.0, 0.0);
-  const Eigen::Vector3d d = r.state.positions.segment<3>(3) - Eigen::Vector3d(-50, 0, 0);
-  const double t = r.state.tensions[0];
+  const Eigen::Vector3d d = r->state.positions.segment<3>(3) - Eigen::Vector3d(-50, 0, 0);
+  const double t = r->state.tensions[0];
   EXPECT_NEAR(t, drag.norm(), 1e-9 * drag.norm());
   EXPECT_NEAR((d.normalized() - drag.normalized()).norm(), 0.0, 1e-9);
-  EXPECT_NEAR(r.state.positions[5], 0.0, 1e-12);  // held at the surface
+  EXPECT_NEAR(r->state.positions[5], 0.0, 1e-12);  // held at the surface
 }
 
 // A table ship (LSHP 1, words 7-14 omitted: no similarity scaling) at heading 0, held fixed,
@@ -399,11 +410,11 @@ TEST(SurfaceLoadsTest, ATableShipsReactionsAreMinusItsTables) {
   auto c = LoadDeck(deck);
   ASSERT_TRUE(c->built) << c->diags.FormatAll();
   ASSERT_EQ(c->model().ship_load_tables.size(), 1U);
-  const StaticResult r = SolveStatic(c->model(), c->sao(0), StaticContext{}, c->state());
-  ASSERT_EQ(r.summary.status, SolveStatus::kConverged) << Join(r.summary.messages);
+  const std::optional<StaticResult> r = Converged(*c, 0, c->state());
+  ASSERT_TRUE(r);
   double worst = 0.0;
   int checked = 0;
-  for (const Frame& f : r.frames) {
+  for (const Frame& f : r->frames) {
     if (!f.heading || f.load_factor != 1.0) continue;
     const Global gc = ToGlobal(FromTable(current, Relative(f.heading->current, 0.0)), 0.0);
     const Global gw = ToGlobal(FromTable(wind, Relative(f.heading->wind, 0.0)), 0.0);

@@ -307,6 +307,9 @@ struct Ship {
   /// pitch, yaw; F L T²), for MODE; 0 when not given.
   std::array<double, 3> inertia{0.0, 0.0, 0.0};
   int record_index = 0;
+
+  /// What the load functions need (words 3-14 and 23).
+  physics::ShipParticulars particulars() const;
 };
 
 /// STRU (section 6.16).
