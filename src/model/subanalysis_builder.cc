@@ -485,6 +485,16 @@ void SubanalysisReader::ReadMotions() {
       errors_.Word(rec.raw, label, 2, "INOD", UndefinedNode(rec.node));
       continue;
     }
+    const Node& moved = model_.nodes[static_cast<std::size_t>(rec.node - 1)];
+    if (moved.role == NodeRole::kSlave) {
+      // A slave's position is its body's kinematics: the body's node pair is what moves.
+      errors_.Word(rec.raw, label, 2, "INOD",
+                   "node " + Num(rec.node) + " is a slave of node " + Num(moved.master.number) +
+                       ": its position follows its body; MOVE the body's nodes " +
+                       Num(moved.master.number) + " and " + Num(moved.master.number + 1) +
+                       " instead");
+      continue;
+    }
     for (int j = 0; j < 3; ++j) {
       const deck::MoveComponent& mc = rec.components[U(j)];
       if (mc.motion == MotionCode::kNone) continue;

@@ -146,13 +146,13 @@ TEST(SubanalysisBuilder, ErrorsNameTheRecordAndWord) {
             "TFUN record\n");
 }
 
-TEST(SubanalysisBuilder, FixAndFreeOfASlaveAreErrors) {
+TEST(SubanalysisBuilder, FixFreeAndMoveOfASlaveAreErrors) {
   // 7.1.2 and 7.1.3: "Do not FIX (FREE) any components of a slave node."
   auto c = test_support::LoadDeck(
       "BUOY;\nPROB;7,3,-2\nFLUI;0,1\nMATE;1,,.1,.5,W9,1.E4,1\nBODY;1,,500,4\nNODE\n"
       "1,,0,-100,0,1,1,1\n2,,100,-80\n3,,200,-60\n4,,300,-2\n5,,0,0,0\n6,,298,-4,0,4,4,4\n"
       "7,,302,-4,0,4,4,4\nELEM\n1,1,2,,1\n3,3,6,,1\nBLOC;1,4\n"
-      "DEAD\nFIX,1,62\nFREE,71\nEND\n",
+      "DEAD\nFIX,1,62\nFREE,71\nMOVE,6,1,1,0.5\nEND\n",
       true);
   ASSERT_TRUE(c->built);
   Subanalysis sub;
@@ -163,7 +163,9 @@ TEST(SubanalysisBuilder, FixAndFreeOfASlaveAreErrors) {
             "t.sdn:19:7: error: DEAD subanalysis, FIX record 1, word 3 (CODE): node 6 is a slave "
             "of node 4: its components follow its body, and cannot be fixed\n"
             "t.sdn:20:6: error: DEAD subanalysis, FREE record 1, word 2 (CODE): node 7 is a slave "
-            "of node 4: its components follow its body, and cannot be freed\n");
+            "of node 4: its components follow its body, and cannot be freed\n"
+            "t.sdn:21:6: error: DEAD subanalysis, MOVE record 1, word 2 (INOD): node 6 is a slave "
+            "of node 4: its position follows its body; MOVE the body's nodes 4 and 5 instead\n");
 }
 
 TEST(SubanalysisBuilder, UnsupportedRecordsAreNamedOnce) {

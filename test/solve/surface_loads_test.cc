@@ -333,6 +333,25 @@ TEST(SurfaceLoadsTest, RestoringCoefficientsGiveLinearHeaveAndRoll) {
   EXPECT_NEAR(r->state.positions[3], 2e6 / 4e8, 1e-12);
 }
 
+TEST(SurfaceLoadsTest, ALoadAtASlaveActsOnItsBody) {
+  // The restored ship (nodes 4-5, surge, sway and yaw held) with a slave 5 m to its port side
+  // (node 6): 1e5 N down there heaves it by F/K33 and rolls it by the moment −5F about X over
+  // K44 (to the small angle's cos θ, 1e-6).
+  const std::string deck =
+      std::string("LOADED SLAVE;\nPROB\n6,1,-3,,,1,9.81\n") + kFluids +
+      "MATE\n1,0,.05,10,1,1,,0,1e7,1\n"
+      "NODE\n1,,500,0,0,1,1,1\n2,,500,0,-10,1,1,1\n3,,600,0,0,1,1,1\n4,,0,0,0,1,1,0\n"
+      "5,,0,0,0,0,0,1\n6,,0,5,0,4,4,4\nELEM\n1,1,2,,1\n"
+      "SHIP\n4,0,1.0,0.002,2.70,0.98,100,300,1000,95,16,6,6000,10,,,,,2e6,4e8,4e8,,50,0.05\n"
+      "LIVE\nLOAD,1,0,0,-1e5,6\nSOLU,,,1e-12,1e-12\nEND\n";
+  auto c = LoadDeck(deck);
+  ASSERT_TRUE(c->built) << c->diags.FormatAll();
+  const std::optional<StaticResult> r = Converged(*c, 0, c->state());
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->state.positions[3 * 3 + 2], -1e5 / 2e6, 1e-12);
+  EXPECT_NEAR(r->state.positions[3 * 4] / (-5e5 / 4e8), 1.0, 1e-5);
+}
+
 TEST(SurfaceLoadsTest, ABuoyAtTheSurfaceTakesBscdAndBwnd) {
   // A surface buoy held at its surface limit on one weightless horizontal line (EA 1e6 N):
   // the current (1 m/s toward +X) and the wind (10 m/s toward +Y) pull it by ½ρ C_D A V² each.
