@@ -186,20 +186,20 @@ void Builder::ShipLoadTable(const deck::ShipRecord& r, Ship* s) {
     s->load_table = physics::FindEquivalentShip(model_.ship_load_tables, s->particulars(), &why);
     if (s->load_table < 0) Err(r, "SHIP", 2, "LSHP", why);
   }
-  // The table and its scaling are checked here, before anything runs (the solver evaluates
-  // them; the water's density comes from FLUI record 1).
+  // The table scaled to the ship, checked here before anything runs (the solver evaluates it;
+  // the water's density comes from FLUI record 1).
   const double g = model_.flags.gravity.acceleration;
   if (s->load_table < 0 || model_.fluids.empty() || !(g > 0.0)) return;
   std::optional<double> fh;
   if (std::isfinite(s->depth_factor)) fh = s->depth_factor;
   std::string why;
-  if (!physics::ShipLoadTableModel::Create(
-          model_.ship_load_tables[static_cast<std::size_t>(s->load_table)], r.ordinal,
-          s->particulars(),
-          s->scaled ? physics::ShipScaling::kSimilarShip : physics::ShipScaling::kTableShip,
-          physics::ShipTableFactors{s->wind_force_factor, s->current_force_factor, s->length_factor,
-                                    s->velocity_factor},
-          model_.fluids.front().specific_weight / g, fh, &why)) {
+  s->load_model = physics::ShipLoadTableModel::Create(
+      model_.ship_load_tables[static_cast<std::size_t>(s->load_table)], r.ordinal, s->particulars(),
+      s->scaled ? physics::ShipScaling::kSimilarShip : physics::ShipScaling::kTableShip,
+      physics::ShipTableFactors{s->wind_force_factor, s->current_force_factor, s->length_factor,
+                                s->velocity_factor},
+      model_.fluids.front().specific_weight / g, fh, &why);
+  if (!s->load_model) {
     Err(r, "SHIP", 2, "LSHP", "the ship load data (appendix B) cannot be used: " + why);
   }
 }

@@ -676,7 +676,7 @@ class StaticRun {
     double next_output = interval;
     double size = inc;
     int reductions = 0;
-    int reductions_before = 0;
+    int spent = 0;  // MNR iterations of the present heading, reduced steps included
     while (turned < total - eps) {
       // The headings HEDINC apart from the start; a reduced step ends on the next of them.
       const double grid = std::min((std::floor((turned + eps) / inc) + 1.0) * inc, total);
@@ -688,12 +688,12 @@ class StaticRun {
       if (MnrStep(1.0, /*first=*/false, /*fresh_tangent=*/reductions > 0, 0.0) ==
           StepOutcome::kConverged) {
         turned = target;
-        reductions_before += iterations_ - before;
+        spent += iterations_ - before;
         if (std::abs(turned - grid) > eps) continue;  // part of a reduced step
         reductions = 0;
         size = inc;
-        heading_iterations_.push_back(reductions_before);
-        reductions_before = 0;
+        heading_iterations_.push_back(spent);
+        spent = 0;
         const bool last = turned >= total - eps;
         if (!last && (interval == 0.0 || turned >= next_output - eps)) {
           AppendFrame(p_, 1.0, x_, r_, &result_.frames);
@@ -703,7 +703,7 @@ class StaticRun {
       }
       p_.RestoreLimits();
       x_ = x_old_;
-      reductions_before += iterations_ - before;
+      spent += iterations_ - before;
       if (reductions >= o_.divergence_trials) {
         Message("DIVERGENCE IN THE HEADING CHANGE AT " + Real(sign * target) + " DEGREES");
         p_.SetSurfaceHeadings(surface.TurnedBy(sign * turned));

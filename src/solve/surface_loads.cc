@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "seadyn/common/format.h"
 #include "seadyn/physics/rotation.h"
 
 namespace seadyn::solve {
@@ -18,8 +17,6 @@ double Density(const model::Model& m, int fluid) {
   if (fluid >= static_cast<int>(m.fluids.size()) || !(g > 0.0)) return 0.0;
   return m.fluids[static_cast<std::size_t>(fluid)].specific_weight / g;
 }
-
-std::string G(double v) { return common::FormatG(v); }
 
 }  // namespace
 
@@ -63,11 +60,7 @@ bool SurfaceLoads::Setup(const model::Model& m, const model::Subanalysis& sub,
   }
   for (const RigidBodies::Body& b : rigid.bodies()) {
     if (b.ship < 0) continue;
-    SetupShip(m, b.ship, errors);
-    if (!ships_.empty()) {
-      ships_.back().position = b.position;
-      ships_.back().angle = b.angle;
-    }
+    SetupShip(m, b, errors);
   }
   if (has_flow()) {
     for (const model::BodyLocation& bl : m.body_locations) {
@@ -80,12 +73,16 @@ bool SurfaceLoads::Setup(const model::Model& m, const model::Subanalysis& sub,
   return errors->size() == before;
 }
 
-bool SurfaceLoads::SetupShip(const model::Model& m, int index, std::vector<std::string>* errors) {
+bool SurfaceLoads::SetupShip(const model::Model& m, const RigidBodies::Body& body,
+                             std::vector<std::string>* errors) {
+  const int index = body.ship;
   const model::Ship& ship = m.ships[static_cast<std::size_t>(index)];
   const std::string name = "SHIP record " + std::to_string(index + 1) + " (ship at node " +
                            std::to_string(ship.node.number) + ")";
   Ship s;
   s.number = index + 1;
+  s.position = body.position;
+  s.angle = body.angle;
   s.particulars = ship.particulars();
   const physics::ShipParticulars& p = s.particulars;
   for (int k = 0; k < 3; ++k) {
@@ -108,55 +105,22 @@ bool SurfaceLoads::SetupShip(const model::Model& m, int index, std::vector<std::
                         "ship load data in the deck's fixed-format block (NSFILE > 0, appendix B)");
       return false;
     }
-    const physics::ShipTableFactors factors{ship.wind_force_factor, ship.current_force_factor,
-                                            ship.length_factor, ship.velocity_factor};
-    std::optional<double> fh;
-    if (std::isfinite(ship.depth_factor)) fh = ship.depth_factor;
-    std::string why;
-    s.table = physics::ShipLoadTableModel::Create(
-        m.ship_load_tables[static_cast<std::size_t>(ship.load_table)], s.number, p,
-        ship.scaled ? physics::ShipScaling::kSimilarShip : physics::ShipScaling::kTableShip,
-        factors, Density(m, 0), fh, &why);
-    if (!s.table) {
-      errors->push_back(name + ": " + why);
+    if (!ship.load_model) {  // the builder said why, or the problem has no water
+      errors->push_back(name + ": its load table cannot be scaled (FLUI record 1's water)");
       return false;
     }
+    s.table = &*ship.load_model;
     ships_.push_back(std::move(s));
     return true;
   }
-  const auto need = [&](bool ok, int word, const char* what, const char* use) {
-    if (!ok) {
-      errors->push_back(name + ", word " + std::to_string(word) + ": appendix G's " + use +
-                        " needs the ship's " + what);
-    }
-  };
-  if (wind_.speed != 0.0) {
-    need(p.length > 0.0, 7, "total length SLT", "wind load");
-    need(p.end_wind_area + p.side_wind_area > 0.0, 9, "wind areas SAE and SAS", "wind load");
+  // Appendix G: the builder has required the dimensions, WDEPTH above the draft, CR and L90
+  // (words 4, 7, 10-13, 23, 24) of every LSHP 0 ship; the wind areas may be 0 there.
+  if (wind_.speed != 0.0 && !(p.end_wind_area + p.side_wind_area > 0.0)) {
+    errors->push_back(name +
+                      ", words 8-9 (SAE, SAS): appendix G's wind load needs the ship's "
+                      "wind areas");
   }
   if (current_.speed != 0.0) {
-    need(p.length > 0.0, 7, "total length SLT", "current load");
-    need(p.waterline_length > 0.0, 10, "water-line length SLWL", "current load");
-    need(p.draft > 0.0, 12, "draft SDRFT", "current load");
-    need(p.displacement > 0.0, 13, "volume displacement SDSP", "current load");
-    if (p.draft > 0.0 && !(p.water_depth > p.draft)) {
-      errors->push_back(name +
-                        ": DEPTH CORRECTION ERROR -- SHIP DRAFT EXCEEDS WATER DEPTH (draft " +
-                        G(p.draft) + ", WDEPTH " + G(p.water_depth) + ")");
-    }
-    if (!(p.resistance_coefficient > 0.0)) {
-      errors->push_back(name +
-                        ", word 4 (CR): appendix G computes C_R from the residuary "
-                        "coefficient of Altman's Figure 38, which the manual does not reproduce: "
-                        "give CR = C_r + ΔC_f (6.15 note 5; C_f is computed)");
-    }
-    if (!std::isfinite(ship.beam_flow_centre)) {
-      errors->push_back(name +
-                        ", word 24 (L90): appendix G-12 interpolates L̄90 between the "
-                        "DD-692 and the EC-2 by block coefficients the manual does not give: "
-                        "give L̄90, the beam-flow centre of pressure forward of midships over L "
-                        "(0.056 for the DD-692, -0.138 for the EC-2)");
-    }
     s.current.water_density = current_.density;
     s.current.viscosity = m.fluids.empty() ? 0.0 : m.fluids.front().viscosity;
     s.current.l90 = ship.beam_flow_centre;
@@ -188,11 +152,6 @@ Eigen::Matrix3d SurfaceLoads::ShipAxes(const Eigen::Vector3d& theta) const {
   axes.col(2) = r * up_;
   axes.col(1) = axes.col(2).cross(axes.col(0));
   return axes;
-}
-
-double SurfaceLoads::ShipHeading(const Eigen::Vector3d& theta) const {
-  const Eigen::Vector3d bow = physics::RotationMatrix(theta) * east_;
-  return physics::FoldHeading(std::atan2(bow.dot(north_), bow.dot(east_)) / kDegree);
 }
 
 bool SurfaceLoads::ShipLoad(const Ship& s, const Eigen::Matrix3d& axes, double current_factor,

@@ -303,6 +303,9 @@ struct Ship {
   /// LSHP != 0: the ship of Model::ship_load_tables its loads come from (LSHP − 1, or the
   /// equivalent ship LSHP = −1 found); −1 when the load data are not in this run (NSFILE < 0).
   int load_table = -1;
+  /// That table scaled to this ship (appendix F), in FLUI record 1's water; none when there is
+  /// no table or no water.
+  std::optional<physics::ShipLoadTableModel> load_model;
   /// SHIP words 26-28 (extension): the moments of inertia about local axes 1, 2, 3 (roll,
   /// pitch, yaw; F L T²), for MODE; 0 when not given.
   std::array<double, 3> inertia{0.0, 0.0, 0.0};

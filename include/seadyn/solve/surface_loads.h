@@ -19,7 +19,6 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,8 +90,6 @@ class SurfaceLoads {
   Eigen::Matrix3d ShipAxes(const Eigen::Vector3d& theta) const;
   /// The global direction of heading h (degrees).
   Eigen::Vector3d Direction(double heading_deg) const;
-  /// The ship's heading (degrees, in [0, 360)) at angles θ: where its bow points.
-  double ShipHeading(const Eigen::Vector3d& theta) const;
 
  private:
   struct Flow {
@@ -108,7 +105,7 @@ class SurfaceLoads {
     int angle = 0;
     physics::ShipParticulars particulars;
     physics::BuiltinCurrentData current;
-    std::optional<physics::ShipLoadTableModel> table;       // LSHP != 0: appendixes B and F
+    const physics::ShipLoadTableModel* table = nullptr;     // LSHP != 0: the model's (B and F)
     std::array<double, 4> restoring{0, 0, 0, 0};            // finite SHIPK (0 where held)
     double rest_height = 0.0;                               // the position's start height
     Eigen::Vector3d rest_angles = Eigen::Vector3d::Zero();  // the start angles
@@ -119,7 +116,8 @@ class SurfaceLoads {
     double current_area = 0.0;  // BSCD
   };
 
-  bool SetupShip(const model::Model& m, int index, std::vector<std::string>* errors);
+  bool SetupShip(const model::Model& m, const RigidBodies::Body& body,
+                 std::vector<std::string>* errors);
   /// Ship s's SURF and WIND force and the generalised force J(θ)ᵀ·M of its yaw moment.
   bool Loads(const Ship& s, const Eigen::Vector3d& theta, double current_factor, double wind_factor,
              Eigen::Vector3d* f, Eigen::Vector3d* q) const;
